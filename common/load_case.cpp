@@ -1,0 +1,168 @@
+// Load case descriptors, case sets and time coefficients (METHOD.md §3).
+#include "common/load_case.h"
+
+#include <sstream>
+
+#include "common/error.h"
+
+namespace flexstress {
+
+const char* const kRigidTermNames[12] = {"rdd_x-g_x", "rdd_y-g_y", "rdd_z-g_z", "wd_x",    "wd_y",    "wd_z",
+                                         "w_x^2",     "w_y^2",     "w_z^2",     "w_x*w_y", "w_y*w_z", "w_z*w_x"};
+
+std::string LoadCase::Label() const {
+  static const char* axis = "xyz";
+  std::ostringstream out;
+  switch (kind) {
+    case CaseKind::kRigid: out << "rigid " << kRigidTermNames[j]; break;
+    case CaseKind::kDeformation: out << "deform mode " << mode + 1 << " (B)_" << axis[j] << axis[k]; break;
+    case CaseKind::kDeformationInPlane: out << "deform mode " << mode + 1 << " in-plane"; break;
+    case CaseKind::kDeformationCross: out << "deform mode " << mode + 1 << " cross"; break;
+    case CaseKind::kDeformationFixed: out << "deform mode " << mode + 1 << " fixed"; break;
+    case CaseKind::kNodalForce: out << "force node " << node_id << " f" << axis[component]; break;
+    case CaseKind::kNodalMoment: out << "moment node " << node_id << " m" << axis[component]; break;
+  }
+  return out.str();
+}
+
+Eigen::Matrix<double, 3, 12> RigidInertiaShape(const Eigen::Vector3d& s0) {
+  const double x = s0.x(), y = s0.y(), z = s0.z();
+  Eigen::Matrix<double, 3, 12> R;
+  R << 1, 0, 0, 0, z, -y, 0, -x, -x, y, 0, z,
+       0, 1, 0, -z, 0, x, -y, 0, -y, x, z, 0,
+       0, 0, 1, y, -x, 0, -z, -z, 0, 0, y, x;
+  return R;
+}
+
+Eigen::Matrix<double, 12, 1> RigidInertiaCoefficients(const Eigen::Vector3d& rdd, const Eigen::Vector3d& g,
+                                                      const Eigen::Vector3d& w, const Eigen::Vector3d& wd) {
+  Eigen::Matrix<double, 12, 1> c;
+  c << rdd - g, wd, w.x() * w.x(), w.y() * w.y(), w.z() * w.z(), w.x() * w.y(), w.y() * w.z(), w.z() * w.x();
+  return c;
+}
+
+namespace {
+Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d S;
+  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return S;
+}
+}  // namespace
+
+Eigen::Matrix3d DeformationInertiaMatrix(const Eigen::Vector3d& w, const Eigen::Vector3d& wd, double a, double ad,
+                                         double add) {
+  const Eigen::Matrix3d W = Skew(w);
+  return (W * W + Skew(wd)) * a + 2.0 * W * ad + add * Eigen::Matrix3d::Identity();
+}
+
+Eigen::MatrixXd CaseCoefficients(const std::vector<LoadCase>& cases, const BodyTrajectory& body) {
+  const long n_t = body.rdd.rows();
+  const int m = body.n_modes();
+  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(static_cast<long>(cases.size()), n_t);
+  for (long t = 0; t < n_t; ++t) {
+    const Eigen::Vector3d w = body.w.row(t).transpose(), wd = body.wd.row(t).transpose();
+    const Eigen::Matrix<double, 12, 1> c =
+        RigidInertiaCoefficients(body.rdd.row(t).transpose(), body.g.row(t).transpose(), w, wd);
+    for (size_t ci = 0; ci < cases.size(); ++ci) {
+      const LoadCase& lc = cases[ci];
+      const bool has_mode = lc.mode >= 0 && lc.mode < m;
+      double value = 0.0;
+      switch (lc.kind) {
+        case CaseKind::kRigid: value = c[lc.j]; break;
+        case CaseKind::kDeformation:
+          if (has_mode) {
+            value = DeformationInertiaMatrix(w, wd, body.a(t, lc.mode), body.ad(t, lc.mode),
+                                             body.add(t, lc.mode))(lc.j, lc.k);
+          }
+          break;
+        case CaseKind::kDeformationInPlane:
+          if (has_mode) value = body.add(t, lc.mode) - w.z() * w.z() * body.a(t, lc.mode);
+          break;
+        case CaseKind::kDeformationCross:
+          if (has_mode) value = wd.z() * body.a(t, lc.mode) + 2.0 * w.z() * body.ad(t, lc.mode);
+          break;
+        case CaseKind::kDeformationFixed:
+          if (has_mode) value = body.add(t, lc.mode);
+          break;
+        case CaseKind::kNodalForce:
+        case CaseKind::kNodalMoment:
+          // Several joints may act on one node: their forces add.
+          for (const auto& a : body.attachments) {
+            if (a.node_id != lc.node_id) continue;
+            value += lc.kind == CaseKind::kNodalForce ? a.force_N(t, lc.component) : a.moment_Nm(t, lc.component);
+          }
+          break;
+      }
+      L(static_cast<long>(ci), t) = value;
+    }
+  }
+  return L;
+}
+
+std::vector<LoadCase> BuildCaseSet(const std::string& set, int n_modes, bool gravity,
+                                   const std::vector<std::int64_t>& load_nodes, bool moments, bool planar_model) {
+  std::vector<LoadCase> cases;
+  auto rigid = [&](int term) {
+    LoadCase c;
+    c.kind = CaseKind::kRigid;
+    c.j = term;
+    cases.push_back(c);
+  };
+  auto deform = [&](CaseKind kind, int i, int j = -1, int k = -1) {
+    LoadCase c;
+    c.kind = kind;
+    c.mode = i;
+    c.j = j;
+    c.k = k;
+    cases.push_back(c);
+  };
+  int n_dir = planar_model ? 2 : 3;
+  std::vector<int> moment_axes = planar_model ? std::vector<int>{2} : std::vector<int>{0, 1, 2};
+  if (set == "fixed") {
+    if (gravity) {
+      for (int k = 0; k < n_dir; ++k) rigid(k);
+    }
+    for (int i = 0; i < n_modes; ++i) deform(CaseKind::kDeformationFixed, i);
+  } else if (set == "planar") {
+    for (int k : {0, 1, 5, 8}) rigid(k);  // rdd_x-g_x, rdd_y-g_y, wd_z, w_z^2
+    for (int i = 0; i < n_modes; ++i) {
+      deform(CaseKind::kDeformationInPlane, i);
+      deform(CaseKind::kDeformationCross, i);
+    }
+    n_dir = 2;
+    moment_axes = {2};
+  } else if (set == "general") {
+    if (planar_model) {
+      throw InputError("case set 'general' needs a spatial body model (kind = 'spatial_frame'); this model is planar");
+    }
+    for (int k = 0; k < 12; ++k) rigid(k);
+    for (int i = 0; i < n_modes; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        for (int k = 0; k < 3; ++k) deform(CaseKind::kDeformation, i, j, k);
+      }
+    }
+  } else {
+    throw InputError("unknown case set '" + set + "' (expected 'fixed', 'planar' or 'general')");
+  }
+  for (std::int64_t node : load_nodes) {
+    for (int d = 0; d < n_dir; ++d) {
+      LoadCase c;
+      c.kind = CaseKind::kNodalForce;
+      c.node_id = node;
+      c.component = d;
+      cases.push_back(c);
+    }
+    if (moments) {
+      for (int d : moment_axes) {
+        LoadCase c;
+        c.kind = CaseKind::kNodalMoment;
+        c.node_id = node;
+        c.component = d;
+        cases.push_back(c);
+      }
+    }
+  }
+  return cases;
+}
+
+}  // namespace flexstress

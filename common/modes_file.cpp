@@ -1,0 +1,74 @@
+// Modes file reading and writing.
+#include "common/modes_file.h"
+
+#include "common/atomic_output.h"
+#include "common/h5_file.h"
+
+namespace flexstress {
+
+int ModesData::NodeIndex(std::int64_t id) const {
+  for (size_t k = 0; k < node_ids.size(); ++k) {
+    if (node_ids[k] == id) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+Eigen::Vector3d ModesData::Translation(int mode, int node_index) const {
+  const int r = node_index * dofs_per_node;
+  if (dofs_per_node == 3) return {shapes(r, mode), shapes(r + 1, mode), 0.0};
+  return {shapes(r, mode), shapes(r + 1, mode), shapes(r + 2, mode)};
+}
+
+std::string ModalFingerprint(const ModesData& d) {
+  std::string h = HashBytes(d.shapes.data(), sizeof(double) * d.shapes.size());
+  h = HashBytes(d.omega_rad_s.data(), sizeof(double) * d.omega_rad_s.size(), h);
+  h = HashBytes(d.node_mass_kg.data(), sizeof(double) * d.node_mass_kg.size(), h);
+  return HashBytes(d.node_xyz_m.data(), sizeof(double) * d.node_xyz_m.size(), h);
+}
+
+void WriteModesFile(const std::string& path, const ModesData& d, const Provenance& p) {
+  AtomicOutput out(path);
+  {
+    H5Writer w(out.temp_path());
+    WriteHeader(w, kModesSchema, kModesSchemaVersion, p);
+    w.Attr("/", "body", d.body);
+    w.Attr("/", "model_hash", d.model_hash);
+    w.Attr("/", "fingerprint", d.fingerprint);
+    w.Attr("/", "mass_kind", d.mass_kind);
+    w.AttrInt("/", "dofs_per_node", d.dofs_per_node);
+    w.Attr("/", "frame", "body reference frame of the undeformed body (see docs/file-formats.md)");
+    w.Ints("/node_ids", d.node_ids);
+    w.Matrix("/node_xyz_m", d.node_xyz_m, "m");
+    w.Vector("/node_mass_kg", d.node_mass_kg, "kg");
+    w.Vector("/omega_rad_s", d.omega_rad_s, "rad/s");
+    w.Matrix("/shapes", d.shapes, "1/sqrt(kg) (translations m, rotations rad, per unit modal coordinate)");
+    w.Close();
+  }
+  out.Commit();
+}
+
+ModesData ReadModesFile(const std::string& path) {
+  H5Reader r(path);
+  r.RequireSchema(kModesSchema, kModesSchemaVersion);
+  ModesData d;
+  d.body = r.AttrString("/", "body");
+  d.model_hash = r.AttrString("/", "model_hash");
+  d.fingerprint = r.AttrString("/", "fingerprint");
+  d.mass_kind = r.AttrString("/", "mass_kind");
+  d.dofs_per_node = static_cast<int>(r.AttrInt("/", "dofs_per_node"));
+  if (d.dofs_per_node != 3 && d.dofs_per_node != 6) {
+    r.Fail("/", "dofs_per_node must be 3 or 6, got " + std::to_string(d.dofs_per_node));
+  }
+  d.node_ids = r.Ints("/node_ids");
+  const long n = static_cast<long>(d.node_ids.size());
+  d.node_xyz_m = r.Matrix("/node_xyz_m", n, 3);
+  d.node_mass_kg = r.Vector("/node_mass_kg", n);
+  d.omega_rad_s = r.Vector("/omega_rad_s");
+  d.shapes = r.Matrix("/shapes", n * d.dofs_per_node, d.omega_rad_s.size());
+  if (ModalFingerprint(d) != d.fingerprint) {
+    r.Fail("/shapes", "data do not match the stored fingerprint " + d.fingerprint + " (file edited or corrupt)");
+  }
+  return d;
+}
+
+}  // namespace flexstress

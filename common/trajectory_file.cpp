@@ -1,0 +1,123 @@
+// Trajectory file reading and writing.
+#include "common/trajectory_file.h"
+
+#include "common/atomic_output.h"
+#include "common/error.h"
+#include "common/h5_file.h"
+
+namespace flexstress {
+
+const BodyTrajectory& TrajectoryData::Body(const std::string& name, const std::string& file) const {
+  std::string names;
+  for (const auto& b : bodies) {
+    if (b.name == name) return b;
+    names += (names.empty() ? "" : ", ") + b.name;
+  }
+  throw InputError(file + ": no body '" + name + "' in the trajectory (bodies: " + names + ")");
+}
+
+void ValidateTrajectory(const TrajectoryData& t, const std::string& file) {
+  const long n = t.time_s.size();
+  if (n < 1) throw InputError(file + ": trajectory has no time steps");
+  for (long k = 1; k < n; ++k) {
+    if (!(t.time_s[k] > t.time_s[k - 1])) {
+      throw InputError(file + ": time_s must increase strictly (step " + std::to_string(k) + ")");
+    }
+  }
+  auto check = [&](const Eigen::MatrixXd& m, long cols, const std::string& what) {
+    if (m.rows() != n || m.cols() != cols) {
+      throw InputError(file + ": " + what + ": expected shape (" + std::to_string(n) + " x " + std::to_string(cols) +
+                       "), got (" + std::to_string(m.rows()) + " x " + std::to_string(m.cols()) + ")");
+    }
+    if (!m.allFinite()) throw InputError(file + ": " + what + ": contains NaN or Inf");
+  };
+  for (const auto& b : t.bodies) {
+    const std::string p = "body '" + b.name + "' ";
+    for (auto [m, what] : {std::pair{&b.rdd, "rdd"}, {&b.w, "w"}, {&b.wd, "wd"}, {&b.g, "g"}}) check(*m, 3, p + what);
+    const long m = b.a.cols();
+    check(b.a, m, p + "a");
+    check(b.ad, m, p + "ad");
+    check(b.add, m, p + "add");
+    if (b.damping_ratio.size() != m || b.omega_rad_s.size() != m) {
+      throw InputError(file + ": " + p + "damping_ratio and omega_rad_s need " + std::to_string(m) + " entries");
+    }
+    for (const auto& a : b.attachments) {
+      check(a.force_N, 3, p + "attachment '" + a.name + "' force_N");
+      check(a.moment_Nm, 3, p + "attachment '" + a.name + "' moment_Nm");
+    }
+  }
+}
+
+void WriteTrajectoryFile(const std::string& path, const TrajectoryData& t, const Provenance& p) {
+  ValidateTrajectory(t, path);
+  AtomicOutput out(path);
+  {
+    H5Writer w(out.temp_path());
+    WriteHeader(w, kTrajectorySchema, kTrajectorySchemaVersion, p);
+    w.Attr("/", "motion", t.motion);
+    w.Vector("/time_s", t.time_s, "s");
+    w.Group("/bodies");
+    for (const auto& b : t.bodies) {
+      const std::string g = "/bodies/" + b.name;
+      w.Group(g);
+      w.Attr(g, "fingerprint", b.fingerprint);
+      w.Matrix(g + "/rdd", b.rdd, "m/s^2");
+      w.Matrix(g + "/w", b.w, "rad/s");
+      w.Matrix(g + "/wd", b.wd, "rad/s^2");
+      w.Matrix(g + "/g", b.g, "m/s^2");
+      w.Matrix(g + "/a", b.a, "sqrt(kg) m");
+      w.Matrix(g + "/ad", b.ad, "sqrt(kg) m/s");
+      w.Matrix(g + "/add", b.add, "sqrt(kg) m/s^2");
+      w.Vector(g + "/damping_ratio", b.damping_ratio, "1");
+      w.Vector(g + "/omega_rad_s", b.omega_rad_s, "rad/s");
+      w.Group(g + "/attachments");
+      for (const auto& a : b.attachments) {
+        const std::string ag = g + "/attachments/" + a.name;
+        w.Group(ag);
+        w.AttrInt(ag, "node_id", a.node_id);
+        w.Matrix(ag + "/force_N", a.force_N, "N");
+        w.Matrix(ag + "/moment_Nm", a.moment_Nm, "N m");
+      }
+    }
+    w.Close();
+  }
+  out.Commit();
+}
+
+TrajectoryData ReadTrajectoryFile(const std::string& path) {
+  H5Reader r(path);
+  r.RequireSchema(kTrajectorySchema, kTrajectorySchemaVersion);
+  TrajectoryData t;
+  t.motion = r.AttrString("/", "motion");
+  t.time_s = r.Vector("/time_s");
+  const long n = t.time_s.size();
+  for (const auto& name : r.Members("/bodies")) {
+    const std::string g = "/bodies/" + name;
+    BodyTrajectory b;
+    b.name = name;
+    b.fingerprint = r.AttrString(g, "fingerprint");
+    b.rdd = r.Matrix(g + "/rdd", n, 3);
+    b.w = r.Matrix(g + "/w", n, 3);
+    b.wd = r.Matrix(g + "/wd", n, 3);
+    b.g = r.Matrix(g + "/g", n, 3);
+    b.a = r.Matrix(g + "/a", n);
+    b.ad = r.Matrix(g + "/ad", n, b.a.cols());
+    b.add = r.Matrix(g + "/add", n, b.a.cols());
+    b.damping_ratio = r.Vector(g + "/damping_ratio", b.a.cols());
+    b.omega_rad_s = r.Vector(g + "/omega_rad_s", b.a.cols());
+    for (const auto& an : r.Members(g + "/attachments")) {
+      const std::string ag = g + "/attachments/" + an;
+      Attachment a;
+      a.name = an;
+      a.node_id = r.AttrInt(ag, "node_id");
+      a.force_N = r.Matrix(ag + "/force_N", n, 3);
+      a.moment_Nm = r.Matrix(ag + "/moment_Nm", n, 3);
+      b.attachments.push_back(std::move(a));
+    }
+    t.bodies.push_back(std::move(b));
+  }
+  ValidateTrajectory(t, path);
+  return t;
+}
+
+}  // namespace flexstress

@@ -1,0 +1,24 @@
+// Nodal load vectors of the METHOD.md §3 cases on a beam-frame body.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "common/load_case.h"
+#include "common/modes_file.h"
+#include "fea/beam_model.h"
+
+namespace flexstress::fea {
+
+/// (n_dofs x n_cases): column c is the full nodal load of case c for a unit coefficient.
+/// Inertia cases use the lumped translational masses `node_mass_kg` (n_nodes); deformation cases
+/// use the translational part of the shapes in `modes`.
+/// @throws InputError if a force case names a node that the model lacks.
+Eigen::MatrixXd CaseLoadVectors(const BeamModel& m, const Eigen::VectorXd& node_mass_kg, const ModesData& modes,
+                                const std::vector<LoadCase>& cases);
+
+/// Resultant force of each load column: sum of the translational nodal loads, (3 x n_cases).
+Eigen::MatrixXd NetForce(const BeamModel& m, const Eigen::MatrixXd& loads);
+
+}  // namespace flexstress::fea

@@ -1,0 +1,61 @@
+// flexstress-fea: normal modes and stress influence coefficients of a beam-frame body model.
+//
+// Sample runs:
+//   flexstress-fea modes     --model pipelines/beam/beam.toml -o runs/beam/modes.h5
+//   flexstress-fea influence --model pipelines/beam/beam.toml --modes runs/beam/modes.h5 -o runs/beam/influence.h5
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "common/error.h"
+#include "fea/fea_run.h"
+
+namespace {
+
+int DoMain(int argc, char** argv) {
+  CLI::App app{"flexstress-fea: modes and stress influence coefficients of a body model"};
+  app.set_version_flag("--version", std::string("flexstress-fea ") + FLEXSTRESS_VERSION);
+  app.require_subcommand(1);
+  flexstress::fea::ModesOptions mo;
+  auto* modes = app.add_subcommand("modes", "lowest normal modes, mass-normalised");
+  modes->add_option("--model", mo.model_path, "body-model TOML file")->required();
+  modes->add_option("-o,--output", mo.output_path, "modes file to write (HDF5)")->required();
+  modes->add_option("-m,--modes", mo.n_modes, "number of modes (default: [modes] count)")->check(CLI::Range(1, 100000));
+  modes->add_flag("-q,--quiet", mo.quiet, "no progress on stderr");
+  flexstress::fea::InfluenceOptions io;
+  auto* infl = app.add_subcommand("influence", "stress influence coefficients of the load cases");
+  infl->add_option("--model", io.model_path, "body-model TOML file")->required();
+  infl->add_option("--modes", io.modes_path, "modes file of this body model")->required();
+  infl->add_option("-o,--output", io.output_path, "influence file to write (HDF5)")->required();
+  infl->add_flag("-q,--quiet", io.quiet, "no progress on stderr");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+  if (modes->parsed()) {
+    if (!mo.quiet) std::fprintf(stderr, "flexstress-fea modes: options\n%s", mo.Describe().c_str());
+    flexstress::fea::RunModes(mo);
+  } else {
+    if (!io.quiet) std::fprintf(stderr, "flexstress-fea influence: options\n%s", io.Describe().c_str());
+    flexstress::fea::RunInfluence(io);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return DoMain(argc, argv);
+  } catch (const flexstress::InputError& e) {
+    std::fprintf(stderr, "flexstress-fea: error: %s\n", e.what());
+    return 1;
+  } catch (const flexstress::NumericalError& e) {
+    std::fprintf(stderr, "flexstress-fea: numerical failure: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "flexstress-fea: error: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,58 @@
+// flexstress-recover: stress histories at chosen points by MAM, MDM (and QSR for rigid trajectories).
+//
+// Sample runs:
+//   flexstress-recover --trajectory runs/beam/step/trajectory.h5 --influence runs/beam/influence.h5
+//       --points pipelines/beam/points.toml -o runs/beam/step/stress.h5 --csv runs/beam/step/stress.csv
+//   flexstress-recover --trajectory external.csv --influence coupler.h5 --points points.toml -o s.h5
+#include <cstdio>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "common/error.h"
+#include "recover/recover_run.h"
+
+namespace {
+
+int DoMain(int argc, char** argv) {
+  CLI::App app{"flexstress-recover: stress histories by superposition of influence coefficients"};
+  app.set_version_flag("--version", std::string("flexstress-recover ") + FLEXSTRESS_VERSION);
+  flexstress::recover::RecoverOptions o;
+  std::string methods = "mam,mdm";
+  app.add_option("--trajectory", o.trajectory_path, "trajectory: HDF5 from flexstress-sim or external CSV (.csv)")
+      ->required();
+  app.add_option("--influence", o.influence_paths, "influence file (one per body with points)")->required();
+  app.add_option("--points", o.points_path, "stress-point TOML file")->required();
+  app.add_option("-o,--output", o.output_path, "stress file to write (HDF5)")->required();
+  app.add_option("--csv", o.csv_path, "also write the stress histories as CSV");
+  app.add_option("--methods", methods, "comma-separated: mam, mdm (default mam,mdm)");
+  app.add_flag("-q,--quiet", o.quiet, "no progress on stderr");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+  o.methods.clear();
+  std::stringstream in(methods);
+  for (std::string m; std::getline(in, m, ',');) o.methods.push_back(m);
+  if (!o.quiet) std::fprintf(stderr, "flexstress-recover: options\n%s", o.Describe().c_str());
+  flexstress::recover::RunRecover(o);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return DoMain(argc, argv);
+  } catch (const flexstress::InputError& e) {
+    std::fprintf(stderr, "flexstress-recover: error: %s\n", e.what());
+    return 1;
+  } catch (const flexstress::NumericalError& e) {
+    std::fprintf(stderr, "flexstress-recover: numerical failure: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "flexstress-recover: error: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,93 @@
+// Superposition: stress = (G S) L(t) with the damping term of METHOD.md §5, and MDM = (G s) a(t).
+#include "recover/superposition.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "common/error.h"
+#include "common/load_case.h"
+
+namespace flexstress::recover {
+
+Eigen::MatrixXd PointWeights(const InfluenceData& inf, std::vector<StressPoint>& points, const std::string& points_file) {
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(static_cast<long>(points.size()), inf.n_elements() * 2 * kNumResultants);
+  for (size_t k = 0; k < points.size(); ++k) {
+    StressPoint& p = points[k];
+    const int e = inf.ElementIndex(p.element_id);
+    if (e < 0) {
+      throw InputError(AtLocation(points_file, p.line, "point '" + p.name + "': body '" + p.body + "' has no element " +
+                                                          std::to_string(p.element_id)));
+    }
+    const auto sec = inf.section.row(e);
+    if (!p.explicit_offset) {
+      p.y_m = p.fibre == "top" ? sec[kYExtreme] : p.fibre == "bottom" ? -sec[kYExtreme] : 0.0;
+      p.z_m = p.fibre == "+z" ? sec[kZExtreme] : p.fibre == "-z" ? -sec[kZExtreme] : 0.0;
+    }
+    for (int end = 0; end < 2; ++end) {
+      const double w = end == 0 ? 1.0 - p.xi : p.xi;
+      const long r = (e * 2 + end) * kNumResultants;
+      const long row = static_cast<long>(k);
+      G(row, r + kN) += w / sec[kA];
+      G(row, r + kMz) += -w * p.y_m / sec[kIz];
+      G(row, r + kMy) += -w * p.z_m / sec[kIy];
+    }
+  }
+  return G;
+}
+
+void CheckCompatible(const BodyTrajectory& body, const std::string& trajectory_file, const InfluenceData& inf,
+                     const std::string& influence_file) {
+  const int m = body.n_modes();
+  if (m > 0 && body.fingerprint != inf.fingerprint) {
+    throw InputError("fingerprint mismatch for body '" + body.name + "': " + trajectory_file + " was simulated with modal basis " +
+                     body.fingerprint + " but " + influence_file + " was computed from " + inf.fingerprint +
+                     " (rerun the stage that used the old modes file)");
+  }
+  if (m > inf.n_modes()) {
+    throw InputError(trajectory_file + ": body '" + body.name + "' uses " + std::to_string(m) + " modes but " +
+                     influence_file + " has influence cases for only " + std::to_string(inf.n_modes()));
+  }
+  for (int i = 0; i < m; ++i) {
+    const double w = body.omega_rad_s[i];
+    if (w != 0.0 && std::abs(w - inf.omega_rad_s[i]) > 1e-9 * inf.omega_rad_s[i]) {
+      std::ostringstream out;
+      out << trajectory_file << ": body '" << body.name << "' mode " << i + 1 << " has omega = " << w
+          << " rad/s, but " << influence_file << " has " << inf.omega_rad_s[i];
+      throw InputError(out.str());
+    }
+  }
+}
+
+BodyStress Superpose(const InfluenceData& inf, const BodyTrajectory& body, const Eigen::MatrixXd& G) {
+  const int m = body.n_modes();
+  const Eigen::MatrixXd L = CaseCoefficients(inf.cases, body);  // (n_cases x n_t)
+  const Eigen::MatrixXd S_points = G * inf.case_resultants;      // (n_p x n_cases)
+  const Eigen::MatrixXd s_modal = G * inf.modal_resultants.leftCols(m);  // (n_p x m)
+  BodyStress out;
+  out.mam_Pa = (S_points * L).transpose();
+  out.mdm_Pa = body.a * s_modal.transpose();
+  if (m > 0) {
+    // Modal damping force as quasi-static load: -sum_i s_i 2 zeta_i ad_i / w_i.
+    const Eigen::VectorXd c = (2.0 * body.damping_ratio.array() / inf.omega_rad_s.head(m).array()).matrix();
+    out.mam_Pa -= body.ad * c.asDiagonal() * s_modal.transpose();
+  }
+  // Equilibrium residual: reactions of the superposed load against the largest applied load,
+  // taken as the largest joint force or the net inertia force of the body.
+  const Eigen::MatrixXd R = inf.case_reactions * L;
+  double applied = 0;
+  Eigen::MatrixXd inertia_net = Eigen::MatrixXd::Zero(3, L.cols());
+  for (size_t c = 0; c < inf.cases.size(); ++c) {
+    const auto kind = inf.cases[c].kind;
+    if (kind == CaseKind::kNodalForce || kind == CaseKind::kNodalMoment) {
+      applied = std::max(applied, L.row(static_cast<long>(c)).cwiseAbs().maxCoeff());
+    } else {
+      inertia_net += inf.case_net_force.col(static_cast<long>(c)) * L.row(static_cast<long>(c));
+    }
+  }
+  if (L.cols() > 0) applied = std::max(applied, inertia_net.colwise().norm().maxCoeff());
+  const double reaction = R.size() > 0 ? R.cwiseAbs().maxCoeff() : 0.0;
+  out.equilibrium_residual = applied > 0 ? reaction / applied : 0.0;
+  return out;
+}
+
+}  // namespace flexstress::recover

@@ -1,0 +1,61 @@
+// flexstress-sim: simulates a scene and writes the trajectory file (body-frame terms of METHOD.md §2).
+//
+// Sample runs:
+//   flexstress-sim --scene pipelines/beam/scenes/step.toml --modes beam=runs/beam/modes.h5 -o runs/beam/step/trajectory.h5
+//   flexstress-sim --scene scene.toml -o traj.h5 --csv beam=traj.csv --rtol 1e-10
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "common/error.h"
+#include "sim/sim_run.h"
+
+namespace {
+
+int DoMain(int argc, char** argv) {
+  CLI::App app{"flexstress-sim: flexible multibody simulation -> trajectory file"};
+  app.set_version_flag("--version", std::string("flexstress-sim ") + FLEXSTRESS_VERSION);
+  flexstress::sim::SimOptions o;
+  std::vector<std::string> modes, csv;
+  app.add_option("--scene", o.scene_path, "scene TOML file")->required();
+  app.add_option("-o,--output", o.output_path, "trajectory file to write (HDF5)")->required();
+  app.add_option("--modes", modes, "BODY=PATH: modes file of a body (overrides the scene)");
+  app.add_option("--csv", csv, "BODY=PATH: also write this body's trajectory as CSV")->expected(0, 1);
+  app.add_option("--rtol", o.rtol, "relative tolerance (overrides the scene)");
+  app.add_option("--atol", o.atol, "absolute tolerance (overrides the scene)");
+  app.add_flag("-q,--quiet", o.quiet, "no progress on stderr");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+  auto split = [](const std::string& s, const char* option) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == s.size()) {
+      throw flexstress::InputError(std::string(option) + ": expected BODY=PATH, got '" + s + "'");
+    }
+    return std::pair{s.substr(0, eq), s.substr(eq + 1)};
+  };
+  for (const auto& m : modes) o.modes_overrides.insert(split(m, "--modes"));
+  if (!csv.empty()) std::tie(o.csv_body, o.csv_path) = split(csv[0], "--csv");
+  if (!o.quiet) std::fprintf(stderr, "flexstress-sim: options\n%s", o.Describe().c_str());
+  flexstress::sim::RunSim(o);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return DoMain(argc, argv);
+  } catch (const flexstress::InputError& e) {
+    std::fprintf(stderr, "flexstress-sim: error: %s\n", e.what());
+    return 1;
+  } catch (const flexstress::NumericalError& e) {
+    std::fprintf(stderr, "flexstress-sim: numerical failure: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "flexstress-sim: error: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,94 @@
+// flexstress-sim: scene -> trajectory.
+#include "sim/sim_run.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "common/atomic_output.h"
+#include "common/error.h"
+#include "common/progress.h"
+#include "common/trajectory_csv.h"
+#include "common/trajectory_file.h"
+#include "sim/fixed_body_simulation.h"
+#include "sim/scene.h"
+
+namespace flexstress::sim {
+namespace {
+std::string Fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+}  // namespace
+
+void SimOptions::Validate() const {
+  if (scene_path.empty()) throw InputError("--scene: a scene file is required");
+  if (output_path.empty()) throw InputError("--output: an output file is required");
+  if (rtol < 0 || atol < 0 || !std::isfinite(rtol) || !std::isfinite(atol)) {
+    throw InputError("--rtol/--atol must be > 0");
+  }
+  if (csv_path.empty() != csv_body.empty()) throw InputError("--csv needs BODY=PATH");
+}
+
+std::string SimOptions::Describe() const {
+  std::string s = "scene = " + scene_path + "\noutput = " + output_path + "\n";
+  for (const auto& [body, path] : modes_overrides) s += "modes." + body + " = " + path + "\n";
+  if (rtol > 0) s += "rtol = " + Fmt(rtol) + "\n";
+  if (atol > 0) s += "atol = " + Fmt(atol) + "\n";
+  if (!csv_path.empty()) s += "csv." + csv_body + " = " + csv_path + "\n";
+  return s;
+}
+
+SimSummary RunSim(const SimOptions& options) {
+  options.Validate();
+  RemoveStaleOutput(options.output_path);
+  if (!options.csv_path.empty()) RemoveStaleOutput(options.csv_path);
+  Progress progress(options.quiet, "flexstress-sim");
+  Scene scene = LoadScene(options.scene_path, options.modes_overrides);
+  if (options.rtol > 0) scene.time.rtol = options.rtol;
+  if (options.atol > 0) scene.time.atol = options.atol;
+
+  // What was modelled, before any work.
+  progress.Line("scene '" + scene.file + "': " + scene.kind + ", t_end = " + Fmt(scene.time.t_end_s) +
+                " s, output every " + Fmt(scene.time.output_step_s) + " s, rtol = " + Fmt(scene.time.rtol) +
+                ", atol = " + Fmt(scene.time.atol));
+  SimSummary summary;
+  for (const auto& b : scene.bodies) {
+    std::string freqs;
+    for (int i = 0; i < b.n_modes; ++i) freqs += (i ? ", " : "") + Fmt(b.modes.omega_rad_s[i] / (2 * M_PI));
+    progress.Line("body '" + b.name + "': flexible, ground-fixed, " + std::to_string(b.n_modes) + " of " +
+                  std::to_string(b.modes.n_modes()) + " modes (f [Hz] = " + freqs + "), damping ratio " +
+                  (b.n_modes ? Fmt(b.damping_ratio.maxCoeff()) : "-"));
+    summary.n_modes_total += b.n_modes;
+  }
+  for (const auto& l : scene.loads) {
+    progress.Line("load '" + l.name + "' on body '" + scene.bodies[static_cast<size_t>(l.body)].name + "' node " +
+                  std::to_string(l.node_id) + ": " + l.history.Describe());
+  }
+  const SimulationResult r = SimulateFixedBodies(scene, progress);
+  summary.n_bodies = static_cast<int>(scene.bodies.size());
+  summary.n_steps_out = r.trajectory.time_s.size();
+  summary.stats = r.stats;
+  summary.seconds = r.seconds;
+  progress.Done("integrated to t = " + Fmt(r.trajectory.time_s[r.trajectory.time_s.size() - 1]) + " s: " +
+                std::to_string(r.stats.steps) + " steps, " + std::to_string(r.stats.residual_evals) +
+                " residuals, " + std::to_string(r.stats.jacobian_evals) + " Jacobians, " +
+                std::to_string(r.stats.error_test_failures) + " error-test failures, " + Fmt(r.seconds) + " s");
+  Provenance p{"flexstress-sim", options.Describe(),
+               {{"kind", scene.kind},
+                {"n_bodies", std::to_string(summary.n_bodies)},
+                {"n_output_steps", std::to_string(summary.n_steps_out)},
+                {"ida_steps", std::to_string(r.stats.steps)},
+                {"ida_residual_evals", std::to_string(r.stats.residual_evals)},
+                {"ida_jacobian_evals", std::to_string(r.stats.jacobian_evals)},
+                {"ida_error_test_failures", std::to_string(r.stats.error_test_failures)},
+                {"rtol", Fmt(scene.time.rtol)},
+                {"atol", Fmt(scene.time.atol)},
+                {"seconds", Fmt(r.seconds)}}};
+  WriteTrajectoryFile(options.output_path, r.trajectory, p);
+  if (!options.csv_path.empty()) WriteTrajectoryCsv(options.csv_path, r.trajectory, options.csv_body);
+  progress.Line("wrote " + options.output_path);
+  return summary;
+}
+
+}  // namespace flexstress::sim
