@@ -40,3 +40,18 @@ void RemoveStaleOutput(const std::string& path) {
 }
 
 }  // namespace flexstress
+
+namespace flexstress {
+
+void RequireDistinctOutput(const std::string& output, const std::vector<std::string>& inputs) {
+  std::error_code ec;
+  const auto out = std::filesystem::weakly_canonical(output, ec);
+  for (const auto& in : inputs) {
+    if (in.empty()) continue;
+    if (std::filesystem::weakly_canonical(in, ec) == out) {
+      throw InputError("output '" + output + "' is also an input; choose another output name");
+    }
+  }
+}
+
+}  // namespace flexstress

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace flexstress {
 
@@ -31,5 +32,9 @@ class AtomicOutput {
 
 /// Removes `path` if it exists (used at the start of a run for every output it will make).
 void RemoveStaleOutput(const std::string& path);
+
+/// @throws InputError if `output` names the same file as one of `inputs` (a run removes its
+/// outputs first, so it would delete its own input).
+void RequireDistinctOutput(const std::string& output, const std::vector<std::string>& inputs);
 
 }  // namespace flexstress

@@ -18,7 +18,7 @@ void WriteHeader(H5Writer& w, const std::string& schema, long version, const Pro
 
 std::string HashBytes(const void* data, std::size_t size, std::string seed) {
   // seed lets callers chain several buffers: HashBytes(b, nb, HashBytes(a, na)).
-  std::uint64_t h = 1469598103934665603ULL;
+  std::uint64_t h = 14695981039346656037ULL;  // FNV-1a 64-bit offset basis
   auto mix = [&h](const unsigned char* p, std::size_t n) {
     for (std::size_t k = 0; k < n; ++k) {
       h ^= p[k];

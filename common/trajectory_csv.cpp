@@ -87,7 +87,11 @@ TrajectoryData ReadTrajectoryCsv(const std::string& path) {
     }
     Attachment a;
     a.name = name;
-    a.node_id = std::stoll(node.substr(5));
+    try {
+      a.node_id = std::stoll(node.substr(5));
+    } catch (const std::exception&) {
+      throw InputError(path + ": header 'attachment: " + value + "': node id '" + node.substr(5) + "' is not an integer");
+    }
     a.force_N.resize(n, 3);
     a.moment_Nm = Eigen::MatrixXd::Zero(n, 3);
     for (int k = 0; k < 3; ++k) {
@@ -111,9 +115,12 @@ void WriteTrajectoryCsv(const std::string& path, const TrajectoryData& t, const 
     f << "# body: " << b.name << "\n# fingerprint: " << b.fingerprint << "\n# motion: " << t.motion << "\n";
     f << "# units: SI (m, s, rad, N, N m); modal coordinates in sqrt(kg) m; all vectors in the body frame\n";
     f << "# damping_ratio:";
-    for (long i = 0; i < b.damping_ratio.size(); ++i) f << " " << b.damping_ratio[i];
-    f << "\n# omega_rad_s:";
     char buf[40];
+    for (long i = 0; i < b.damping_ratio.size(); ++i) {
+      std::snprintf(buf, sizeof buf, " %.17g", b.damping_ratio[i]);
+      f << buf;
+    }
+    f << "\n# omega_rad_s:";
     for (long i = 0; i < b.omega_rad_s.size(); ++i) {
       std::snprintf(buf, sizeof buf, " %.17g", b.omega_rad_s[i]);
       f << buf;

@@ -167,7 +167,7 @@ BeamModel ParseBeamModel(TomlTable& root) {
     pm.RejectUnknownKeys();
     m.point_masses.push_back(p);
   }
-  for (auto& st : root.GetTableArray("supports")) {
+  auto parse_support = [&](TomlTable& st) {
     Support s;
     s.node = node_of(st, "node");
     for (const auto& name : st.GetStrings("dofs")) {
@@ -182,8 +182,9 @@ BeamModel ParseBeamModel(TomlTable& root) {
       s.dofs.push_back(found);
     }
     st.RejectUnknownKeys();
-    m.supports.push_back(s);
-  }
+    return s;
+  };
+  for (auto& st : root.GetTableArray("supports")) m.supports.push_back(parse_support(st));
   if (root.Has("modes")) {
     TomlTable modes = root.GetTable("modes");
     m.n_modes = static_cast<int>(modes.GetInt("count"));
@@ -202,6 +203,7 @@ BeamModel ParseBeamModel(TomlTable& root) {
       }
     }
     m.moments = inf.GetBool("moments", false);
+    for (auto& st : inf.GetTableArray("supports")) m.static_supports.push_back(parse_support(st));
     inf.RejectUnknownKeys();
   }
   root.RejectUnknownKeys();

@@ -65,6 +65,9 @@ struct BeamModel {
   bool gravity = false;
   std::vector<std::int64_t> load_nodes;
   bool moments = false;
+  /// Support of the static cases ([[influence.supports]]); empty: the modal supports. Any
+  /// statically determinate support gives the same stress for a self-equilibrated load.
+  std::vector<Support> static_supports;
 
   int dofs_per_node() const { return planar ? 3 : 6; }
   int n_nodes() const { return static_cast<int>(node_ids.size()); }

@@ -34,6 +34,7 @@ std::string Fmt(double v) {
 void ModesOptions::Validate() const {
   if (model_path.empty()) throw InputError("--model: a body-model file is required");
   if (output_path.empty()) throw InputError("--output: an output file is required");
+  RequireDistinctOutput(output_path, {model_path});
 }
 
 std::string ModesOptions::Describe() const {
@@ -90,6 +91,7 @@ void InfluenceOptions::Validate() const {
   if (model_path.empty()) throw InputError("--model: a body-model file is required");
   if (modes_path.empty()) throw InputError("--modes: a modes file is required");
   if (output_path.empty()) throw InputError("--output: an output file is required");
+  RequireDistinctOutput(output_path, {model_path, modes_path});
 }
 
 std::string InfluenceOptions::Describe() const {
@@ -113,7 +115,9 @@ InfluenceSummary RunInfluence(const InfluenceOptions& options) {
                 " static cases (" + std::to_string(modes.n_modes()) + " modes, " +
                 std::to_string(model.load_nodes.size()) + " load nodes)");
 
-  const StaticSolver solver(model);
+  BeamModel static_model = model;
+  if (!model.static_supports.empty()) static_model.supports = model.static_supports;
+  const StaticSolver solver(static_model);
   const Eigen::MatrixXd F = CaseLoadVectors(model, modes.node_mass_kg, modes, cases);
   const Eigen::MatrixXd U = solver.Displacements(F);
   progress.Line("solved " + std::to_string(cases.size()) + " cases with one factorisation (" +

@@ -39,6 +39,11 @@ void RecoverOptions::Validate() const {
   for (const auto& m : methods) {
     if (m != "mam" && m != "mdm") throw InputError("--methods: unknown method '" + m + "' (expected mam, mdm)");
   }
+  std::vector<std::string> inputs = influence_paths;
+  inputs.push_back(trajectory_path);
+  inputs.push_back(points_path);
+  RequireDistinctOutput(output_path, inputs);
+  if (!csv_path.empty()) RequireDistinctOutput(csv_path, inputs);
 }
 
 std::string RecoverOptions::Describe() const {

@@ -14,12 +14,13 @@ namespace {
 struct ModalSystem {
   Eigen::VectorXd omega, zeta;       // (M)
   Eigen::MatrixXd participation;     // (M x n_loads): phi_i(node) . direction
+  Eigen::VectorXd gravity_force;     // (M): sum_p m_p phi_i(p) . g, constant
   const Scene* scene;
 
   Eigen::VectorXd Force(double t) const {
     Eigen::VectorXd f(static_cast<long>(scene->loads.size()));
     for (size_t l = 0; l < scene->loads.size(); ++l) f[static_cast<long>(l)] = scene->loads[l].history.Value(t);
-    return participation * f;
+    return participation * f + gravity_force;
   }
   // add from the equations of motion: consistent with a, ad at every output time.
   Eigen::VectorXd Acceleration(double t, const Eigen::VectorXd& a, const Eigen::VectorXd& ad) const {
@@ -46,6 +47,17 @@ SimulationResult SimulateFixedBodies(const Scene& scene, Progress& progress) {
     const auto& b = scene.bodies[k];
     sys.omega.segment(offset[k], b.n_modes) = b.modes.omega_rad_s.head(b.n_modes);
     sys.zeta.segment(offset[k], b.n_modes) = b.damping_ratio;
+  }
+  // Gravity is a body force on the lumped masses; the influence 'fixed' set with gravity = true
+  // carries the same load quasi-statically, so MAM and MDM see one and the same load.
+  sys.gravity_force = Eigen::VectorXd::Zero(M);
+  for (size_t k = 0; k < scene.bodies.size(); ++k) {
+    const auto& b = scene.bodies[k];
+    for (int i = 0; i < b.n_modes; ++i) {
+      for (int p = 0; p < b.modes.n_nodes(); ++p) {
+        sys.gravity_force[offset[k] + i] += b.modes.node_mass_kg[p] * b.modes.Translation(i, p).dot(scene.gravity_m_s2);
+      }
+    }
   }
   for (size_t l = 0; l < scene.loads.size(); ++l) {
     const SceneLoad& load = scene.loads[l];

@@ -28,6 +28,10 @@ void SimOptions::Validate() const {
     throw InputError("--rtol/--atol must be > 0");
   }
   if (csv_path.empty() != csv_body.empty()) throw InputError("--csv needs BODY=PATH");
+  std::vector<std::string> inputs = {scene_path};
+  for (const auto& kv : modes_overrides) inputs.push_back(kv.second);
+  RequireDistinctOutput(output_path, inputs);
+  if (!csv_path.empty()) RequireDistinctOutput(csv_path, inputs);
 }
 
 std::string SimOptions::Describe() const {

@@ -1,1 +1,24 @@
+# Test suite: one executable per stage, sharing tests/support.
+add_library(flexstress_test_support STATIC support/test_support.cpp)
+target_include_directories(flexstress_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(flexstress_test_support PUBLIC GTest::gtest Eigen3::Eigen)
+target_compile_definitions(flexstress_test_support PUBLIC FLEXSTRESS_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+                           FLEXSTRESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+function(flexstress_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE flexstress_test_support GTest::gtest_main flexstress::fea flexstress::sim
+                        flexstress::recover flexstress::beam_exact)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+flexstress_test(common_tests common/toml_table_test.cpp common/files_test.cpp)
+flexstress_test(fea_tests fea/beam_frequencies_test.cpp fea/static_test.cpp)
+flexstress_test(recover_tests recover/identities_test.cpp)
+flexstress_test(pipeline_tests pipeline/beam_exact_test.cpp pipeline/bad_input_test.cpp)
+# The tools must exist before the CLI tests run.
+add_dependencies(pipeline_tests flexstress-fea flexstress-sim flexstress-recover flexstress-beam-exact)
+
+add_test(NAME pipeline.incremental_reruns
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/incremental_test.sh ${CMAKE_BINARY_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Incremental reruns of the beam pipeline (make -n after touching one input):
+# stress points -> recover only; a scene -> sim and recover, not fea; the body model -> all.
+set -euo pipefail
+build=$1
+runs=$(mktemp -d /tmp/flexstress-runs-XXXXXX)
+trap 'rm -rf "$runs"' EXIT
+mk() { make -f Makefile.pipeline --no-print-directory BUILD="$build" RUNS="$runs" QUIET=-q "$@"; }
+mk beam > /dev/null
+fail=0
+check() {  # description, make -n output, pattern that must appear, pattern that must not appear
+  if ! grep -q -- "$3" <<<"$2"; then echo "FAIL: $1: expected '$3' in make -n"; fail=1; fi
+  if [ -n "$4" ] && grep -q -- "$4" <<<"$2"; then echo "FAIL: $1: did not expect '$4' in make -n"; fail=1; fi
+}
+out=$(mk -n beam)
+[ -z "$(grep -E 'flexstress-(fea|sim|recover)' <<<"$out" || true)" ] || { echo "FAIL: up-to-date pipeline reruns stages"; fail=1; }
+touch pipelines/beam/points.toml
+out=$(mk -n beam); check "points edited" "$out" "flexstress-recover" "flexstress-sim\|flexstress-fea"
+mk beam > /dev/null
+touch pipelines/beam/scenes/harm0p5.toml
+out=$(mk -n beam); check "scene edited" "$out" "flexstress-sim" "flexstress-fea"
+check "scene edited" "$out" "harm0p5/stress.h5" "step/stress.h5"
+mk beam > /dev/null
+touch pipelines/beam/beam.toml
+out=$(mk -n beam); check "model edited" "$out" "flexstress-fea modes" ""
+check "model edited" "$out" "flexstress-fea influence" ""
+check "model edited" "$out" "flexstress-sim" ""
+[ $fail -eq 0 ] && echo "incremental reruns: 1 passed, 0 failed" || { echo "incremental reruns: 0 passed, 1 failed"; exit 1; }

@@ -1,0 +1,76 @@
+// Shared test helpers.
+#include "tests/support/test_support.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace flexstress::testing {
+
+TempDir::TempDir() {
+  char tmpl[] = "/tmp/flexstress-test-XXXXXX";
+  const char* d = mkdtemp(tmpl);
+  if (!d) throw std::runtime_error("mkdtemp failed");
+  dir_ = d;
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(dir_, ec);
+}
+
+void WriteText(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+bool FileExists(const std::string& path) { return std::filesystem::exists(path); }
+
+CommandResult RunTool(const std::string& tool, const std::string& args) {
+  const std::string out = std::filesystem::temp_directory_path() / ("flexstress-cmd-" + std::to_string(::getpid()) + ".txt");
+  const std::string cmd = std::string(FLEXSTRESS_BIN_DIR) + "/" + tool + " " + args + " > " + out + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.output = ReadText(out);
+  std::remove(out.c_str());
+  return r;
+}
+
+::testing::AssertionResult MatricesNear(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double tolerance,
+                                        double scale) {
+  if (a.rows() != b.rows() || a.cols() != b.cols()) {
+    return ::testing::AssertionFailure() << "shapes differ: (" << a.rows() << " x " << a.cols() << ") vs ("
+                                         << b.rows() << " x " << b.cols() << ")";
+  }
+  Eigen::Index r = 0, c = 0;
+  const double worst = a.size() ? (a - b).cwiseAbs().maxCoeff(&r, &c) / scale : 0.0;
+  if (worst <= tolerance) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "worst entry (" << r << ", " << c << "): " << a(r, c) << " vs " << b(r, c)
+                                       << ", |diff|/scale = " << worst << " > " << tolerance;
+}
+
+std::string BeamModelToml(int elements, int modes, const std::string& extra) {
+  std::ostringstream s;
+  s << "[body]\nname = \"beam\"\nkind = \"planar_frame\"\nmass = \"lumped\"\n"
+    << "[material]\nE_Pa = 70.0e9\nnu = 0.33\nrho_kg_m3 = 2700.0\n"
+    << "[section]\nshape = \"rectangle\"\nb_m = 0.020\nh_m = 0.010\n"
+    << "[mesh]\nline = { from_m = [0.0, 0.0, 0.0], to_m = [1.0, 0.0, 0.0], elements = " << elements << " }\n"
+    << "[[supports]]\nnode = 1\ndofs = [\"ux\", \"uy\"]\n"
+    << "[[supports]]\nnode = " << elements + 1 << "\ndofs = [\"uy\"]\n"
+    << "[modes]\ncount = " << modes << "\n"
+    << "[influence]\ncase_set = \"fixed\"\nload_nodes = [" << elements / 2 + 1 << "]\n"
+    << extra;
+  return s.str();
+}
+
+}  // namespace flexstress::testing

@@ -1,0 +1,45 @@
+// Shared test helpers: temporary directories, files, running the tools, matrix comparison.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+#include <gtest/gtest.h>
+
+namespace flexstress::testing {
+
+/// A fresh directory under /tmp, removed with its contents on destruction.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::string path(const std::string& name) const { return dir_ + "/" + name; }
+  const std::string& dir() const { return dir_; }
+
+ private:
+  std::string dir_;
+};
+
+void WriteText(const std::string& path, const std::string& text);
+std::string ReadText(const std::string& path);
+bool FileExists(const std::string& path);
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  ///< stdout and stderr
+};
+
+/// Runs one of the built tools (`tool` is e.g. "flexstress-fea") with a shell argument string.
+CommandResult RunTool(const std::string& tool, const std::string& args);
+
+/// Max |a - b| / scale over all entries, and where the worst entry is (for messages).
+::testing::AssertionResult MatricesNear(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double tolerance,
+                                        double scale = 1.0);
+
+/// The beam-example body model with `elements` equal elements, the load at the midspan node,
+/// `modes` modes and the given influence case set (text of a body-model TOML).
+std::string BeamModelToml(int elements, int modes, const std::string& extra = "");
+
+}  // namespace flexstress::testing
