@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/error.h"
+#include "common/tool_main.h"
 #include "recover/recover_run.h"
 
 namespace {
@@ -43,16 +44,5 @@ int DoMain(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return DoMain(argc, argv);
-  } catch (const flexstress::InputError& e) {
-    std::fprintf(stderr, "flexstress-recover: error: %s\n", e.what());
-    return 1;
-  } catch (const flexstress::NumericalError& e) {
-    std::fprintf(stderr, "flexstress-recover: numerical failure: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "flexstress-recover: error: %s\n", e.what());
-    return 2;
-  }
+  return flexstress::GuardedMain("flexstress-recover", [&] { return DoMain(argc, argv); });
 }

@@ -47,6 +47,56 @@ void CheckCompatible(const BodyTrajectory& body, const std::string& trajectory_f
     throw InputError(trajectory_file + ": body '" + body.name + "' uses " + std::to_string(m) + " modes but " +
                      influence_file + " has influence cases for only " + std::to_string(inf.n_modes()));
   }
+  // Every force the trajectory applies must have load cases, or it would be dropped silently.
+  for (const auto& a : body.attachments) {
+    bool has_force = false, has_moment = false;
+    for (const auto& c : inf.cases) {
+      has_force = has_force || (c.kind == CaseKind::kNodalForce && c.node_id == a.node_id);
+      has_moment = has_moment || (c.kind == CaseKind::kNodalMoment && c.node_id == a.node_id);
+    }
+    if (!has_force && a.force_N.cwiseAbs().maxCoeff() > 0) {
+      throw InputError(trajectory_file + ": body '" + body.name + "' attachment '" + a.name + "' applies a force at node " +
+                       std::to_string(a.node_id) + ", but " + influence_file +
+                       " has no load cases there (add the node to [influence] load_nodes)");
+    }
+    if (!has_moment && a.moment_Nm.cwiseAbs().maxCoeff() > 0) {
+      throw InputError(trajectory_file + ": body '" + body.name + "' attachment '" + a.name + "' applies a moment at node " +
+                       std::to_string(a.node_id) + ", but " + influence_file +
+                       " has no moment cases there (set [influence] moments = true)");
+    }
+  }
+  // A reduced case set drops terms: the trajectory must not use them.
+  auto require_zero = [&](const Eigen::MatrixXd& v, int col, const char* what, double scale) {
+    Eigen::Index t = 0;
+    const double worst = v.col(col).cwiseAbs().maxCoeff(&t);
+    if (worst > 1e-9 * std::max(scale, 1.0)) {
+      std::ostringstream out;
+      out << trajectory_file << ": body '" << body.name << "': " << what << " reaches " << worst << " (step " << t
+          << "), but " << influence_file << " holds the '" << inf.case_set
+          << "' case set, which has no such term (use case_set = 'general' or 'planar')";
+      throw InputError(out.str());
+    }
+  };
+  const double w_scale = body.w.cwiseAbs().maxCoeff(), a_scale = (body.rdd - body.g).cwiseAbs().maxCoeff();
+  const Eigen::MatrixXd rdd_g = body.rdd - body.g;
+  if (inf.case_set == "planar") {
+    require_zero(body.w, 0, "w_x", w_scale);
+    require_zero(body.w, 1, "w_y", w_scale);
+    require_zero(body.wd, 0, "wd_x", w_scale * w_scale);
+    require_zero(body.wd, 1, "wd_y", w_scale * w_scale);
+    require_zero(rdd_g, 2, "rdd_z - g_z", a_scale);
+  } else if (inf.case_set == "fixed") {
+    for (int k = 0; k < 3; ++k) {
+      require_zero(body.w, k, "w", 1.0);
+      require_zero(body.wd, k, "wd", 1.0);
+      require_zero(body.rdd, k, "rdd", 1.0);
+    }
+    bool gravity_cases = false;
+    for (const auto& c : inf.cases) gravity_cases = gravity_cases || c.kind == CaseKind::kRigid;
+    if (!gravity_cases) {
+      for (int k = 0; k < 3; ++k) require_zero(body.g, k, "gravity g", 1.0);
+    }
+  }
   for (int i = 0; i < m; ++i) {
     const double w = body.omega_rad_s[i];
     if (w != 0.0 && std::abs(w - inf.omega_rad_s[i]) > 1e-9 * inf.omega_rad_s[i]) {

@@ -23,7 +23,9 @@ struct BodyStress {
   double equilibrium_residual = 0;  ///< max |support reaction| / max |applied load| (METHOD.md §4)
 };
 
-/// Checks that `body` and `inf` belong together (fingerprint, mode count, frequencies).
+/// Checks that `body` and `inf` belong together: fingerprint, mode count, frequencies, a load
+/// case for every force and moment the trajectory applies, and no motion terms that the
+/// influence's case set leaves out (planar: out-of-plane terms; fixed: any frame motion).
 /// @throws InputError naming both files.
 void CheckCompatible(const BodyTrajectory& body, const std::string& trajectory_file, const InfluenceData& inf,
                      const std::string& influence_file);

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/error.h"
+#include "common/tool_main.h"
 #include "sim/sim_run.h"
 
 namespace {
@@ -46,16 +47,5 @@ int DoMain(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return DoMain(argc, argv);
-  } catch (const flexstress::InputError& e) {
-    std::fprintf(stderr, "flexstress-sim: error: %s\n", e.what());
-    return 1;
-  } catch (const flexstress::NumericalError& e) {
-    std::fprintf(stderr, "flexstress-sim: numerical failure: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "flexstress-sim: error: %s\n", e.what());
-    return 2;
-  }
+  return flexstress::GuardedMain("flexstress-sim", [&] { return DoMain(argc, argv); });
 }

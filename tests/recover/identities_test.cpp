@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "common/error.h"
 #include "common/influence_file.h"
 #include "common/modes_file.h"
 #include "common/toml_table.h"
@@ -234,6 +235,30 @@ TEST(Identities, DeterminateSupportsGiveSameStress) {
   // A load that is not balanced shows up in the residual.
   traj.attachments[1].force_N.col(1).array() += 50.0;
   EXPECT_GT(recover::Superpose(pin.influence, traj, G).equilibrium_residual, 1e-3);
+}
+
+// recover refuses a trajectory whose terms the influence cannot carry, instead of dropping them.
+TEST(Compatibility, UncoveredForcesAndOutOfPlaneMotionAreRejected) {
+  TempDir dir;
+  const Body b = Build(dir, "planar", Model("planar_frame", 8, 2, "planar", kPinRoller, "[1, 9]"));
+  auto message = [&](const BodyTrajectory& traj) {
+    try {
+      recover::CheckCompatible(traj, "t.h5", b.influence, "i.h5");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(message(RandomTrajectory(b.modes, true, {0, 1}, {1, 9}, 5, 5)), "(accepted)");
+  const std::string spatial = message(RandomTrajectory(b.modes, false, {0, 1}, {1, 9}, 5, 5));
+  EXPECT_NE(spatial.find("t.h5: body 'link': w_x reaches"), std::string::npos) << spatial;
+  EXPECT_NE(spatial.find("'planar' case set"), std::string::npos) << spatial;
+  const std::string node5 = message(RandomTrajectory(b.modes, true, {0, 1}, {1, 9, 5}, 5, 5));
+  EXPECT_EQ(node5, "t.h5: body 'link' attachment 'n5' applies a force at node 5, but i.h5 has no load cases there "
+                   "(add the node to [influence] load_nodes)");
+  BodyTrajectory other = RandomTrajectory(b.modes, true, {0, 1}, {1, 9}, 5, 5);
+  other.fingerprint = "ffffffffffffffff";
+  EXPECT_NE(message(other).find("fingerprint mismatch for body 'link'"), std::string::npos);
 }
 
 // Identity 3: with every finite mode of a small lumped-mass model, MAM equals MDM. The
