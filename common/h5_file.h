@@ -51,7 +51,7 @@ class H5Reader {
   Eigen::VectorXd Vector(const std::string& path, long size = -1) const;
   std::vector<std::int64_t> Ints(const std::string& path, long size = -1) const;
   std::vector<std::string> Strings(const std::string& path) const;
-  /// Names of the members of a group, in creation order.
+  /// Names of the members of a group, in name order.
   std::vector<std::string> Members(const std::string& group) const;
   bool HasAttr(const std::string& object, const std::string& name) const;
   std::string AttrString(const std::string& object, const std::string& name) const;
