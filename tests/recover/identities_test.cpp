@@ -145,17 +145,20 @@ std::vector<recover::StressPoint> Points(bool spatial) {
   return pts;
 }
 
+void ExpectSuperpositionEqualsDirect(const Body& b, const BodyTrajectory& traj, std::vector<recover::StressPoint> pts) {
+  const Eigen::MatrixXd G = recover::PointWeights(b.influence, pts, "points");
+  const Eigen::MatrixXd mam = recover::Superpose(b.influence, traj, G).mam_Pa;
+  const Eigen::MatrixXd direct = DirectStress(b.model, b.modes, traj, G);
+  EXPECT_TRUE(testing::MatricesNear(mam, direct, 1e-10, direct.cwiseAbs().maxCoeff()));
+}
+
 // Identity 1 on the planar case set (tolerance 1e-10 of the peak stress: both sides are one
 // CHOLMOD factorisation and a few hundred flops per entry).
 TEST(Identities, SuperpositionEqualsDirectSolvePlanar) {
   TempDir dir;
   const Body b = Build(dir, "planar", Model("planar_frame", 8, 4, "planar", kPinRoller, "[1, 9, 5]"));
   const BodyTrajectory traj = RandomTrajectory(b.modes, true, {0, 1, 2, 3}, {1, 9, 5}, 25, 1);
-  auto pts = Points(false);
-  const Eigen::MatrixXd G = recover::PointWeights(b.influence, pts, "points");
-  const Eigen::MatrixXd mam = recover::Superpose(b.influence, traj, G).mam_Pa;
-  const Eigen::MatrixXd direct = DirectStress(b.model, b.modes, traj, G);
-  EXPECT_TRUE(testing::MatricesNear(mam, direct, 1e-10, direct.cwiseAbs().maxCoeff()));
+  ExpectSuperpositionEqualsDirect(b, traj, Points(false));
 }
 
 // Identity 1 on the general (12 + 9 per mode) case set of a spatial frame.
@@ -165,11 +168,7 @@ TEST(Identities, SuperpositionEqualsDirectSolveGeneral) {
       "[[supports]]\nnode = 1\ndofs = [\"ux\", \"uy\", \"uz\", \"rx\"]\n[[supports]]\nnode = 9\ndofs = [\"uy\", \"uz\"]\n";
   const Body b = Build(dir, "spatial", Model("spatial_frame", 8, 6, "general", supports, "[1, 9, 3]"));
   const BodyTrajectory traj = RandomTrajectory(b.modes, false, {0, 1, 2, 3, 4, 5}, {1, 9, 3}, 20, 2);
-  auto pts = Points(true);
-  const Eigen::MatrixXd G = recover::PointWeights(b.influence, pts, "points");
-  const Eigen::MatrixXd mam = recover::Superpose(b.influence, traj, G).mam_Pa;
-  const Eigen::MatrixXd direct = DirectStress(b.model, b.modes, traj, G);
-  EXPECT_TRUE(testing::MatricesNear(mam, direct, 1e-10, direct.cwiseAbs().maxCoeff()));
+  ExpectSuperpositionEqualsDirect(b, traj, Points(true));
 }
 
 // Identity 4: the planar set (4 + 2 per mode) and the general set (12 + 9 per mode) of the same
