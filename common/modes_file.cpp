@@ -19,6 +19,12 @@ Eigen::Vector3d ModesData::Translation(int mode, int node_index) const {
   return {shapes(r, mode), shapes(r + 1, mode), shapes(r + 2, mode)};
 }
 
+Eigen::Vector3d ModesData::Rotation(int mode, int node_index) const {
+  const int r = node_index * dofs_per_node;
+  if (dofs_per_node == 3) return {0.0, 0.0, shapes(r + 2, mode)};
+  return {shapes(r + 3, mode), shapes(r + 4, mode), shapes(r + 5, mode)};
+}
+
 std::string ModalFingerprint(const ModesData& d) {
   std::string h = HashBytes(d.shapes.data(), sizeof(double) * d.shapes.size());
   h = HashBytes(d.omega_rad_s.data(), sizeof(double) * d.omega_rad_s.size(), h);

@@ -33,6 +33,8 @@ struct ModesData {
   int NodeIndex(std::int64_t id) const;
   /// Translational part of mode i at node index p (planar: z = 0). Body frame, per sqrt(kg).
   Eigen::Vector3d Translation(int mode, int node_index) const;
+  /// Rotational part of mode i at node index p (planar: only z). Body frame, rad per sqrt(kg) m.
+  Eigen::Vector3d Rotation(int mode, int node_index) const;
 };
 
 /// Fingerprint of a modal basis: hash of shapes, frequencies, masses and node positions.

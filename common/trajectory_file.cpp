@@ -41,6 +41,8 @@ void ValidateTrajectory(const TrajectoryData& t, const std::string& file) {
     if (b.damping_ratio.size() != m || b.omega_rad_s.size() != m) {
       throw InputError(file + ": " + p + "damping_ratio and omega_rad_s need " + std::to_string(m) + " entries");
     }
+    if (b.position_m.size()) check(b.position_m, 3, p + "position_m");
+    if (b.orientation.size()) check(b.orientation, 4, p + "orientation");
     for (const auto& a : b.attachments) {
       check(a.force_N, 3, p + "attachment '" + a.name + "' force_N");
       check(a.moment_Nm, 3, p + "attachment '" + a.name + "' moment_Nm");
@@ -78,6 +80,14 @@ void WriteTrajectoryFile(const std::string& path, const TrajectoryData& t, const
         w.Matrix(ag + "/force_N", a.force_N, "N");
         w.Matrix(ag + "/moment_Nm", a.moment_Nm, "N m");
       }
+      if (b.position_m.size()) w.Matrix(g + "/position_m", b.position_m, "m");
+      if (b.orientation.size()) w.Matrix(g + "/orientation", b.orientation, "1");
+    }
+    if (t.position_residual.size() || t.energy_J.size()) {
+      w.Group("/diagnostics");
+      if (t.position_residual.size()) w.Vector("/diagnostics/position_residual", t.position_residual, "m or rad");
+      if (t.velocity_residual.size()) w.Vector("/diagnostics/velocity_residual", t.velocity_residual, "m/s or rad/s");
+      if (t.energy_J.size()) w.Matrix("/diagnostics/energy_J", t.energy_J, "J");
     }
     w.Close();
   }
@@ -114,8 +124,13 @@ TrajectoryData ReadTrajectoryFile(const std::string& path) {
       a.moment_Nm = r.Matrix(ag + "/moment_Nm", n, 3);
       b.attachments.push_back(std::move(a));
     }
+    if (r.Exists(g + "/position_m")) b.position_m = r.Matrix(g + "/position_m", n, 3);
+    if (r.Exists(g + "/orientation")) b.orientation = r.Matrix(g + "/orientation", n, 4);
     t.bodies.push_back(std::move(b));
   }
+  if (r.Exists("/diagnostics/position_residual")) t.position_residual = r.Vector("/diagnostics/position_residual", n);
+  if (r.Exists("/diagnostics/velocity_residual")) t.velocity_residual = r.Vector("/diagnostics/velocity_residual", n);
+  if (r.Exists("/diagnostics/energy_J")) t.energy_J = r.Matrix("/diagnostics/energy_J", n, 3);
   ValidateTrajectory(t, path);
   return t;
 }

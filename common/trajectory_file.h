@@ -36,6 +36,9 @@ struct BodyTrajectory {
   Eigen::VectorXd damping_ratio;  ///< (m) modal damping ratio used by the simulation
   Eigen::VectorXd omega_rad_s;    ///< (m) circular frequencies used by the simulation
   std::vector<Attachment> attachments;
+  // For plotting and animation (optional: empty when the producer has none).
+  Eigen::MatrixXd position_m;     ///< (n_t x 3) inertial position of the frame origin
+  Eigen::MatrixXd orientation;    ///< (n_t x 4) unit quaternion (w, x, y, z), body -> inertial
 
   int n_modes() const { return static_cast<int>(a.cols()); }
 };
@@ -44,6 +47,10 @@ struct TrajectoryData {
   std::string motion;          ///< "fixed", "planar" or "spatial"
   Eigen::VectorXd time_s;      ///< (n_t)
   std::vector<BodyTrajectory> bodies;
+  // Accuracy diagnostics of a multibody run (optional).
+  Eigen::VectorXd position_residual;  ///< (n_t) max |constraint value| (m or rad)
+  Eigen::VectorXd velocity_residual;  ///< (n_t) max |constraint rate| (m/s or rad/s)
+  Eigen::MatrixXd energy_J;           ///< (n_t x 3) kinetic, gravity potential, strain energy
 
   /// Body by name. @throws InputError listing the bodies present.
   const BodyTrajectory& Body(const std::string& name, const std::string& file) const;

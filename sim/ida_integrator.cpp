@@ -111,7 +111,15 @@ void IdaIntegrator::Start(double t0, const Eigen::VectorXd& y0, const Eigen::Vec
   if (!s.started) {
     s.Check(IDAInit(s.mem, ResidualThunk, t0, s.y, s.yp), "IDAInit", t0);
     s.Check(IDASetUserData(s.mem, &s), "IDASetUserData", t0);
-    s.Check(IDASStolerances(s.mem, s.settings.rtol, s.settings.atol), "IDASStolerances", t0);
+    if (s.settings.atol_vector.size() == s.n) {
+      N_Vector av = N_VNew_Serial(s.n, s.ctx);
+      Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(av), s.n) = s.settings.atol_vector;
+      const int flag = IDASVtolerances(s.mem, s.settings.rtol, av);
+      N_VDestroy(av);
+      s.Check(flag, "IDASVtolerances", t0);
+    } else {
+      s.Check(IDASStolerances(s.mem, s.settings.rtol, s.settings.atol), "IDASStolerances", t0);
+    }
     s.Check(IDASetLinearSolver(s.mem, s.LS, s.A), "IDASetLinearSolver", t0);
     if (s.jacobian) s.Check(IDASetJacFn(s.mem, JacobianThunk), "IDASetJacFn", t0);
     s.Check(IDASetMaxNumSteps(s.mem, s.settings.max_steps), "IDASetMaxNumSteps", t0);
@@ -122,6 +130,17 @@ void IdaIntegrator::Start(double t0, const Eigen::VectorXd& y0, const Eigen::Vec
     s.Check(IDAReInit(s.mem, t0, s.y, s.yp), "IDAReInit", t0);
   }
   s.Check(IDASetId(s.mem, s.id), "IDASetId", t0);
+  if (s.settings.suppress_algebraic) s.Check(IDASetSuppressAlg(s.mem, SUNTRUE), "IDASetSuppressAlg", t0);
+}
+
+void IdaIntegrator::Current(double& t, Eigen::VectorXd& y) const {
+  N_Vector ycur = nullptr;
+  if (IDAGetCurrentTime(impl_->mem, &t) != IDA_SUCCESS || IDAGetCurrentY(impl_->mem, &ycur) != IDA_SUCCESS || !ycur) {
+    t = 0;
+    y.resize(0);
+    return;
+  }
+  y = Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ycur), impl_->n);
 }
 
 void IdaIntegrator::Advance(double tout, double tstop, Eigen::VectorXd& y, Eigen::VectorXd& yp) {

@@ -17,6 +17,10 @@ struct IdaSettings {
   double atol = 1e-12;
   double max_step_s = 0.0;  ///< 0: no limit
   long max_steps = 500000;  ///< per output interval
+  /// Leave algebraic variables out of the error test (needed for index-2 multipliers).
+  bool suppress_algebraic = false;
+  /// Per-component absolute tolerances (empty: atol for all).
+  Eigen::VectorXd atol_vector;
 };
 
 struct IdaStats {
@@ -48,6 +52,9 @@ class IdaIntegrator {
   /// Integrates to tout without passing tstop (tstop <= 0 or inf: none); returns y, y' at tout.
   /// @throws NumericalError naming the time and IDA's reason.
   void Advance(double tout, double tstop, Eigen::VectorXd& y, Eigen::VectorXd& yp);
+
+  /// Time and state of IDA's last successful step (for diagnosing a failure).
+  void Current(double& t, Eigen::VectorXd& y) const;
 
   /// Totals over all restarts.
   IdaStats stats() const;

@@ -29,9 +29,15 @@ LoadHistory LoadHistory::Harmonic(double amplitude, double omega_rad_s, double p
   return h;
 }
 
-LoadHistory LoadHistory::Parse(TomlTable& t, double omega_ref_rad_s, const std::string& base_dir) {
+LoadHistory LoadHistory::Parse(TomlTable& t, double omega_ref_rad_s, const std::string& base_dir,
+                               const std::string& amplitude_key) {
+  LoadHistory h = ParseShape(t, omega_ref_rad_s, base_dir, t.GetDouble(amplitude_key, 1.0));
+  h.unit_ = amplitude_key == "amplitude_Nm" ? "N m" : "N";
+  return h;
+}
+
+LoadHistory LoadHistory::ParseShape(TomlTable& t, double omega_ref_rad_s, const std::string& base_dir, double amplitude) {
   const std::string kind = t.GetChoice("history", {"step", "harmonic", "table"});
-  const double amplitude = t.GetDouble("amplitude_N", 1.0);
   if (kind == "step") return Step(amplitude, t.GetDouble("t_start_s", 0.0));
   if (kind == "harmonic") {
     double omega = 0;
@@ -89,12 +95,12 @@ std::vector<double> LoadHistory::Breakpoints(double t0, double t1) const {
 std::string LoadHistory::Describe() const {
   char buf[160];
   switch (kind_) {
-    case Kind::kStep: std::snprintf(buf, sizeof buf, "step %g N at t = %g s", amplitude_, t_start_s_); break;
+    case Kind::kStep: std::snprintf(buf, sizeof buf, "step %g %s at t = %g s", amplitude_, unit_.c_str(), t_start_s_); break;
     case Kind::kHarmonic:
-      std::snprintf(buf, sizeof buf, "%g N sin(%g rad/s t + %g)", amplitude_, omega_rad_s_, phase_rad_);
+      std::snprintf(buf, sizeof buf, "%g %s sin(%g rad/s t + %g)", amplitude_, unit_.c_str(), omega_rad_s_, phase_rad_);
       break;
     case Kind::kTable:
-      std::snprintf(buf, sizeof buf, "%g N x table %s (%ld rows)", amplitude_, table_file_.c_str(),
+      std::snprintf(buf, sizeof buf, "%g %s x table %s (%ld rows)", amplitude_, unit_.c_str(), table_file_.c_str(),
                     static_cast<long>(table_t_.size()));
       break;
   }

@@ -19,7 +19,9 @@ class LoadHistory {
   /// Reads history, amplitude_N, t_start_s, omega_rad_s | omega_ratio, phase_rad, table_file from
   /// a [[loads]] table. `omega_ref_rad_s` is the body's first circular frequency (for
   /// omega_ratio); `base_dir` resolves a relative table_file. @throws InputError.
-  static LoadHistory Parse(TomlTable& t, double omega_ref_rad_s, const std::string& base_dir);
+  /// `amplitude_key` is amplitude_N for a force, amplitude_Nm for a torque.
+  static LoadHistory Parse(TomlTable& t, double omega_ref_rad_s, const std::string& base_dir,
+                           const std::string& amplitude_key = "amplitude_N");
 
   static LoadHistory Step(double amplitude, double t_start_s);
   static LoadHistory Harmonic(double amplitude, double omega_rad_s, double phase_rad);
@@ -31,6 +33,8 @@ class LoadHistory {
   std::string Describe() const;
 
  private:
+  static LoadHistory ParseShape(TomlTable& t, double omega_ref_rad_s, const std::string& base_dir, double amplitude);
+
   Kind kind_ = Kind::kStep;
   double amplitude_ = 0;
   double t_start_s_ = 0;
@@ -38,6 +42,7 @@ class LoadHistory {
   double phase_rad_ = 0;
   Eigen::VectorXd table_t_, table_v_;
   std::string table_file_;
+  std::string unit_ = "N";
 };
 
 }  // namespace flexstress::sim

@@ -24,6 +24,7 @@ int DoMain(int argc, char** argv) {
   app.add_option("--csv", csv, "BODY=PATH: also write this body's trajectory as CSV")->expected(0, 1);
   app.add_option("--rtol", o.rtol, "relative tolerance (overrides the scene)");
   app.add_option("--atol", o.atol, "absolute tolerance (overrides the scene)");
+  app.add_option("--formulation", o.formulation, "auto, planar or spatial (overrides the scene)");
   app.add_flag("-q,--quiet", o.quiet, "no progress on stderr");
   try {
     app.parse(argc, argv);

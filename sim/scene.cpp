@@ -9,11 +9,19 @@
 
 namespace flexstress::sim {
 
-Scene LoadScene(const std::string& path, const std::map<std::string, std::string>& modes_overrides) {
+Scene LoadScene(const std::string& path, const std::map<std::string, std::string>& modes_overrides,
+                const std::string& formulation_override) {
   TomlTable root = TomlTable::ParseFile(path);
   Scene s;
   s.file = path;
   const std::string base_dir = std::filesystem::path(path).parent_path().string();
+  {
+    TomlTable peek = root.GetTable("scene");
+    if (peek.GetChoice("kind", {"fixed_body", "multibody"}) == "multibody") {
+      ParseMultibodyScene(root, s, modes_overrides, formulation_override);
+      return s;
+    }
+  }
   {
     TomlTable scene = root.GetTable("scene");
     s.kind = scene.GetChoice("kind", {"fixed_body"});

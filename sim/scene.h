@@ -1,5 +1,6 @@
-// A simulation scene (TOML, docs/input-formats.md): time settings, bodies with their modes files,
-// and prescribed loads. This version covers ground-fixed flexible bodies (kind = "fixed_body").
+// A simulation scene (TOML, docs/input-formats.md): time settings, bodies, and loads. Two kinds:
+// "fixed_body" (ground-fixed flexible bodies under prescribed loads) and "multibody" (rigid and
+// flexible floating-frame bodies, joints, drivers, gravity and applied loads).
 #pragma once
 
 #include <map>
@@ -10,6 +11,11 @@
 
 #include "common/modes_file.h"
 #include "sim/load_history.h"
+#include "sim/multibody_system.h"
+
+namespace flexstress {
+class TomlTable;
+}
 
 namespace flexstress::sim {
 
@@ -39,15 +45,30 @@ struct SceneLoad {
 
 struct Scene {
   std::string file;
-  std::string kind;             ///< "fixed_body"
+  std::string kind;             ///< "fixed_body" or "multibody"
   Eigen::Vector3d gravity_m_s2 = Eigen::Vector3d::Zero();
   TimeSettings time;
   std::vector<SceneBody> bodies;
   std::vector<SceneLoad> loads;
+  // kind = "multibody":
+  MultibodyModel multibody;
+  Formulation formulation = Formulation::kSpatial;
+  std::string formulation_reason;  ///< why this formulation was chosen
 };
+
+/// Resolves `requested` ("auto", "planar", "spatial") for a multibody model: planar only when
+/// every body, joint, load and gravity lies in the x-y plane. @throws InputError when "planar" is
+/// requested for a scene that is not planar, naming the item.
+Formulation ChooseFormulation(const MultibodyModel& m, const std::string& requested, std::string& reason);
+
+/// Parses the multibody part of a scene (called by LoadScene for kind = "multibody").
+void ParseMultibodyScene(TomlTable& root, Scene& s, const std::map<std::string, std::string>& modes_overrides,
+                         const std::string& formulation_override);
 
 /// Parses a scene. `modes_overrides` maps body name -> modes file (from the command line), which
 /// takes precedence over the scene's modes_file. @throws InputError naming file, line, key.
-Scene LoadScene(const std::string& path, const std::map<std::string, std::string>& modes_overrides);
+/// `formulation_override` ("" or auto/planar/spatial) replaces the scene's formulation.
+Scene LoadScene(const std::string& path, const std::map<std::string, std::string>& modes_overrides,
+                const std::string& formulation_override = "");
 
 }  // namespace flexstress::sim

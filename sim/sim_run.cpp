@@ -10,6 +10,7 @@
 #include "common/trajectory_csv.h"
 #include "common/trajectory_file.h"
 #include "sim/fixed_body_simulation.h"
+#include "sim/multibody_simulation.h"
 #include "sim/scene.h"
 
 namespace flexstress::sim {
@@ -19,7 +20,98 @@ std::string Fmt(double v) {
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
 }
+
+void DescribeMultibody(const Scene& scene, const Progress& progress) {
+  const MultibodyModel& m = scene.multibody;
+  const bool planar = scene.formulation == Formulation::kPlanar;
+  progress.Line("scene '" + scene.file + "': multibody, " + (planar ? "planar" : "spatial") + " formulation (" +
+                scene.formulation_reason + "), t_end = " + Fmt(scene.time.t_end_s) + " s, output every " +
+                Fmt(scene.time.output_step_s) + " s, rtol = " + Fmt(scene.time.rtol) + ", atol = " + Fmt(scene.time.atol));
+  for (const auto& b : m.bodies) {
+    std::string line = "body '" + b.name + "': ";
+    if (b.flexible) {
+      std::string freqs;
+      for (int i = 0; i < b.n_modes(); ++i) freqs += (i ? ", " : "") + Fmt(b.omega_rad_s[i] / (2 * M_PI));
+      line += "flexible, " + std::to_string(b.n_modes()) + " modes (f [Hz] = " + (freqs.empty() ? "-" : freqs) +
+              "), damping ratio " + (b.n_modes() ? Fmt(b.damping_ratio.maxCoeff()) : "-") + ", from " + b.modes_path;
+    } else {
+      line += "rigid" + (b.modes_path.empty() ? std::string() : ", masses from " + b.modes_path);
+    }
+    line += ", mass " + Fmt(b.inertia.mass_kg) + " kg";
+    progress.Line(line);
+  }
+  auto side = [&](const JointSide& s) {
+    return s.body < 0 ? std::string("ground") : m.bodies[static_cast<size_t>(s.body)].name + " node " + std::to_string(s.node_id);
+  };
+  for (const auto& j : m.joints) {
+    progress.Line(std::string("joint '") + j.name + "': " + JointTypeName(j.type) + " between " + side(j.side[0]) +
+                  " and " + side(j.side[1]));
+  }
+  for (const auto& d : m.drivers) {
+    const JointModel& j = m.joints[static_cast<size_t>(d.joint)];
+    progress.Line("driver '" + d.name + "' on joint '" + j.name + "': " +
+                  d.motion.Describe(j.type == JointType::kRevolute ? "rad" : "m"));
+  }
+  for (const auto& l : m.loads) {
+    progress.Line(std::string(l.torque ? "torque" : "force") + " '" + l.name + "' on body '" +
+                  m.bodies[static_cast<size_t>(l.body)].name + "' node " + std::to_string(l.node_id) + " (" +
+                  (l.body_frame ? "body" : "inertial") + " frame): " + l.history.Describe());
+  }
+  progress.Line("gravity = (" + Fmt(m.gravity_m_s2.x()) + ", " + Fmt(m.gravity_m_s2.y()) + ", " +
+                Fmt(m.gravity_m_s2.z()) + ") m/s^2");
+}
+
 }  // namespace
+
+static SimSummary RunMultibody(const SimOptions& options, const Scene& scene, Progress& progress) {
+  DescribeMultibody(scene, progress);
+  const MultibodyResult r = SimulateMultibody(scene.multibody, scene.formulation, scene.time, progress);
+  SimSummary summary;
+  summary.n_bodies = static_cast<int>(scene.multibody.bodies.size());
+  for (const auto& b : scene.multibody.bodies) summary.n_modes_total += b.n_modes();
+  summary.n_steps_out = r.trajectory.time_s.size();
+  summary.stats = r.stats;
+  summary.seconds = r.seconds;
+  if (!r.redundant_rows.empty()) {
+    std::string rows;
+    for (const auto& s : r.redundant_rows) rows += "\n  " + s;
+    progress.Line(std::to_string(r.redundant_rows.size()) +
+                  " constraint rows are redundant at the assembled configuration and were left out (their reactions "
+                  "are reported as zero; the others carry the load):" + rows);
+  }
+  const TrajectoryData& tr = r.trajectory;
+  progress.Done("integrated to t = " + Fmt(tr.time_s[tr.time_s.size() - 1]) + " s: " + std::to_string(r.stats.steps) +
+                " steps, " + std::to_string(r.stats.residual_evals) + " residuals, " +
+                std::to_string(r.stats.jacobian_evals) + " Jacobians, " + std::to_string(r.stats.error_test_failures) +
+                " error-test failures, " + Fmt(r.seconds) + " s; max constraint residual " +
+                Fmt(tr.position_residual.maxCoeff()) + " (position), " + Fmt(tr.velocity_residual.maxCoeff()) + " (velocity)");
+  if (r.worst_conditioning < 1e-6) {
+    progress.Line("warning: at t = " + Fmt(r.worst_conditioning_time_s) + " s the constraints were nearly singular "
+                  "(sigma_min/sigma_max = " + Fmt(r.worst_conditioning) + ", weakest along " + r.worst_conditioning_row +
+                  "): the mechanism passed close to a toggle position; check the reactions there");
+  }
+  Provenance p{"flexstress-sim", options.Describe(),
+               {{"kind", scene.kind},
+                {"formulation", scene.formulation == Formulation::kPlanar ? "planar" : "spatial"},
+                {"n_bodies", std::to_string(summary.n_bodies)},
+                {"n_output_steps", std::to_string(summary.n_steps_out)},
+                {"ida_steps", std::to_string(r.stats.steps)},
+                {"ida_residual_evals", std::to_string(r.stats.residual_evals)},
+                {"ida_jacobian_evals", std::to_string(r.stats.jacobian_evals)},
+                {"ida_error_test_failures", std::to_string(r.stats.error_test_failures)},
+                {"ida_nonlinear_failures", std::to_string(r.stats.nonlinear_failures)},
+                {"redundant_constraint_rows", std::to_string(r.redundant_rows.size())},
+                {"max_position_residual", Fmt(tr.position_residual.maxCoeff())},
+                {"max_velocity_residual", Fmt(tr.velocity_residual.maxCoeff())},
+                {"min_constraint_conditioning", Fmt(r.worst_conditioning)},
+                {"rtol", Fmt(scene.time.rtol)},
+                {"atol", Fmt(scene.time.atol)},
+                {"seconds", Fmt(r.seconds)}}};
+  WriteTrajectoryFile(options.output_path, tr, p);
+  if (!options.csv_path.empty()) WriteTrajectoryCsv(options.csv_path, tr, options.csv_body);
+  progress.Line("wrote " + options.output_path);
+  return summary;
+}
 
 void SimOptions::Validate() const {
   if (scene_path.empty()) throw InputError("--scene: a scene file is required");
@@ -28,6 +120,9 @@ void SimOptions::Validate() const {
     throw InputError("--rtol/--atol must be > 0");
   }
   if (csv_path.empty() != csv_body.empty()) throw InputError("--csv needs BODY=PATH");
+  if (!formulation.empty() && formulation != "auto" && formulation != "planar" && formulation != "spatial") {
+    throw InputError("--formulation: expected auto, planar or spatial, got '" + formulation + "'");
+  }
   std::vector<std::string> inputs = {scene_path};
   for (const auto& kv : modes_overrides) inputs.push_back(kv.second);
   RequireDistinctOutput(output_path, inputs);
@@ -40,6 +135,7 @@ std::string SimOptions::Describe() const {
   if (rtol > 0) s += "rtol = " + Fmt(rtol) + "\n";
   if (atol > 0) s += "atol = " + Fmt(atol) + "\n";
   if (!csv_path.empty()) s += "csv." + csv_body + " = " + csv_path + "\n";
+  if (!formulation.empty()) s += "formulation = " + formulation + "\n";
   return s;
 }
 
@@ -48,10 +144,11 @@ SimSummary RunSim(const SimOptions& options) {
   RemoveStaleOutput(options.output_path);
   if (!options.csv_path.empty()) RemoveStaleOutput(options.csv_path);
   Progress progress(options.quiet, "flexstress-sim");
-  Scene scene = LoadScene(options.scene_path, options.modes_overrides);
+  Scene scene = LoadScene(options.scene_path, options.modes_overrides, options.formulation);
   if (options.rtol > 0) scene.time.rtol = options.rtol;
   if (options.atol > 0) scene.time.atol = options.atol;
 
+  if (scene.kind == "multibody") return RunMultibody(options, scene, progress);
   // What was modelled, before any work.
   progress.Line("scene '" + scene.file + "': " + scene.kind + ", t_end = " + Fmt(scene.time.t_end_s) +
                 " s, output every " + Fmt(scene.time.output_step_s) + " s, rtol = " + Fmt(scene.time.rtol) +

@@ -16,6 +16,7 @@ struct SimOptions {
   std::map<std::string, std::string> modes_overrides;  ///< body -> modes file
   double rtol = 0;           ///< > 0 overrides the scene
   double atol = 0;
+  std::string formulation;   ///< "" (scene decides), auto, planar or spatial
   bool quiet = false;
   void Validate() const;
   std::string Describe() const;
@@ -30,5 +31,6 @@ struct SimSummary {
 };
 
 SimSummary RunSim(const SimOptions& options);
+
 
 }  // namespace flexstress::sim

@@ -1,7 +1,8 @@
 # Test suite: one executable per stage, sharing tests/support.
-add_library(flexstress_test_support STATIC support/test_support.cpp)
+add_library(flexstress_test_support STATIC support/test_support.cpp support/fourbar_reference.cpp
+            sim/multibody_fixtures.cpp)
 target_include_directories(flexstress_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(flexstress_test_support PUBLIC GTest::gtest Eigen3::Eigen)
+target_link_libraries(flexstress_test_support PUBLIC GTest::gtest Eigen3::Eigen flexstress::sim)
 target_compile_definitions(flexstress_test_support PUBLIC FLEXSTRESS_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                            FLEXSTRESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -15,6 +16,7 @@ endfunction()
 flexstress_test(common_tests common/toml_table_test.cpp common/files_test.cpp)
 flexstress_test(fea_tests fea/beam_frequencies_test.cpp fea/static_test.cpp)
 flexstress_test(recover_tests recover/identities_test.cpp)
+flexstress_test(sim_tests sim/fourbar_reference_test.cpp sim/multibody_rigid_test.cpp)
 flexstress_test(pipeline_tests pipeline/beam_exact_test.cpp pipeline/bad_input_test.cpp)
 # The tools must exist before the CLI tests run.
 add_dependencies(pipeline_tests flexstress-fea flexstress-sim flexstress-recover flexstress-beam-exact)

@@ -1,0 +1,99 @@
+// Joints and drivers as constraint rows between attachment nodes. Every row is built from the
+// kinematics of the two attachment points and of the joint-frame vectors there (FloatingBody),
+// so one set of formulas serves the planar and the spatial formulation; only the set of rows
+// differs. Each row also carries the force direction and moment axis on each side, which turn its
+// multiplier into the joint force and moment on each body.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sim/driver_motion.h"
+#include "sim/floating_body.h"
+
+namespace flexstress::sim {
+
+enum class JointType { kRevolute, kSpherical, kPrismatic, kFixed };
+const char* JointTypeName(JointType t);
+
+struct JointSide {
+  int body = -1;               ///< index into the bodies; -1 = ground
+  int node = -1;               ///< node index in the body model
+  std::int64_t node_id = -1;
+  Eigen::Vector3d ground_point = Eigen::Vector3d::Zero();   ///< inertial (ground side)
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();          ///< joint axis, body frame (ground: inertial)
+  Eigen::Vector3d ref = Eigen::Vector3d::UnitX();           ///< reference direction normal to the axis
+};
+
+struct JointModel {
+  std::string name;
+  JointType type = JointType::kRevolute;
+  std::array<JointSide, 2> side;
+  int driver = -1;             ///< index into the drivers, -1 if free
+};
+
+struct DriverModel {
+  std::string name;
+  int joint = -1;
+  DriverMotion motion;         ///< rad for a revolute, m for a prismatic joint
+};
+
+/// Constraint values, Jacobian and acceleration terms at one state.
+struct ConstraintEval {
+  Eigen::VectorXd phi;         ///< position-level values
+  Eigen::MatrixXd C;           ///< (rows x nv): phi' = C v + phi_t
+  Eigen::VectorXd phi_t;
+  Eigen::VectorXd c2;          ///< phi'' = C v' + c2 (only if requested)
+};
+
+class ConstraintSet {
+ public:
+  ConstraintSet(std::vector<JointModel> joints, std::vector<DriverModel> drivers, Formulation f);
+
+  int n_rows() const { return static_cast<int>(rows_.size()); }
+  /// "joint 'B' y-position" and the like, for messages.
+  std::string RowLabel(int row) const;
+  int RowJoint(int row) const { return rows_[static_cast<size_t>(row)].joint; }
+  const std::vector<JointModel>& joints() const { return joints_; }
+  const std::vector<DriverModel>& drivers() const { return drivers_; }
+
+  /// `offsets[b]` is body b's first column in v.
+  ConstraintEval Evaluate(const std::vector<FloatingBody>& bodies, const std::vector<BodyState>& states,
+                          const std::vector<int>& offsets, int nv, double t, bool with_c2) const;
+  /// Force and moment (inertial) that joint j applies to the body on `side`, from the multipliers
+  /// of all rows (the generalised constraint force is -C^T lambda).
+  void Reaction(const std::vector<FloatingBody>& bodies, const std::vector<BodyState>& states, int joint, int side,
+                const Eigen::VectorXd& lambda, double t, Eigen::Vector3d& force, Eigen::Vector3d& moment) const;
+
+ private:
+  enum class RowKind { kPointAlong, kDot, kSlide, kDrivenAngle };
+  struct Row {
+    int joint;
+    RowKind kind;
+    int a = 0, b = 0;          ///< kPointAlong: inertial axis; kDot: vector a of side 0, vector b of side 1; kSlide: vector a of side 0
+    bool driven = false;       ///< kSlide: target is the driver's slide
+  };
+  struct SideKinematics {
+    int body = -1;
+    PointKinematics point;
+    std::array<PointKinematics, 3> e;  ///< joint-frame x (ref), y, z (axis)
+  };
+  struct RowValue {
+    double phi = 0, phi_t = 0, c2 = 0;
+    std::array<Eigen::RowVectorXd, 2> C;
+    std::array<Eigen::Vector3d, 2> f, m;  ///< force direction and moment axis on each side
+  };
+  SideKinematics Side(const std::vector<FloatingBody>& bodies, const std::vector<BodyState>& states,
+                      const JointSide& s) const;
+  RowValue EvaluateRow(const Row& row, const std::array<SideKinematics, 2>& k, double t, bool with_c2) const;
+
+  std::vector<JointModel> joints_;
+  std::vector<DriverModel> drivers_;
+  std::vector<Row> rows_;
+};
+
+}  // namespace flexstress::sim

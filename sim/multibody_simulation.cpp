@@ -1,0 +1,202 @@
+// Multibody time loop and trajectory output.
+#include "sim/multibody_simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "common/error.h"
+
+namespace flexstress::sim {
+namespace {
+
+std::string Fmt(double v, const char* f = "%.6g") {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+// Where each body's attachments come from: (joint, side) pairs and loads.
+struct AttachmentSource {
+  int joint = -1, side = 0, load = -1;
+};
+
+}  // namespace
+
+MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, const TimeSettings& time,
+                                  Progress& progress) {
+  const auto t0_wall = std::chrono::steady_clock::now();
+  MultibodySystem sys(model, f);
+  Eigen::VectorXd y, yp;
+  sys.InitialConditions(0.0, y, yp);
+  MultibodyResult result;
+  result.redundant_rows = sys.RedundantRows();
+
+  IdaSettings settings;
+  settings.rtol = time.rtol;
+  settings.atol = time.atol;
+  settings.suppress_algebraic = true;
+  // The multipliers are index-2 variables: left out of the error test, and (weight ~0) out of the
+  // Newton convergence test, where their corrections scale with 1/h and would stall the step
+  // size near zero (Brenan, Campbell & Petzold 1996, §5.4). The reported reactions are solved
+  // from the index-1 system at each output instead (MultibodySystem::Solve).
+  settings.atol_vector = Eigen::VectorXd::Constant(sys.n(), time.atol);
+  settings.atol_vector.tail(sys.n() - sys.nq() - sys.nv()).setConstant(1e6);
+  auto residual = [&sys](double t, const Eigen::Ref<const Eigen::VectorXd>& yy, const Eigen::Ref<const Eigen::VectorXd>& yyp,
+                         Eigen::Ref<Eigen::VectorXd> r) { sys.Residual(t, yy, yyp, r); };
+  auto jacobian = [&sys](double t, double cj, const Eigen::Ref<const Eigen::VectorXd>& yy,
+                         const Eigen::Ref<const Eigen::VectorXd>& yyp, Eigen::Ref<Eigen::MatrixXd> J) {
+    sys.Jacobian(t, cj, yy, yyp, J);
+  };
+  IdaIntegrator ida(sys.n(), residual, jacobian, settings, model.file);
+  const std::vector<bool> mask = sys.DifferentialMask();
+
+  const long n_out = static_cast<long>(std::floor(time.t_end_s / time.output_step_s + 1e-9)) + 1;
+  Eigen::VectorXd times(n_out);
+  for (long k = 0; k < n_out; ++k) times[k] = static_cast<double>(k) * time.output_step_s;
+  std::vector<double> breaks;
+  for (const auto& l : model.loads) {
+    for (double b : l.history.Breakpoints(0.0, times[n_out - 1])) breaks.push_back(b);
+  }
+  std::sort(breaks.begin(), breaks.end());
+  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+
+  // Output arrays.
+  const size_t nb = model.bodies.size();
+  TrajectoryData& tr = result.trajectory;
+  tr.motion = f == Formulation::kPlanar ? "planar" : "spatial";
+  tr.time_s = times;
+  tr.position_residual.resize(n_out);
+  tr.velocity_residual.resize(n_out);
+  tr.energy_J.resize(n_out, 3);
+  std::vector<std::vector<AttachmentSource>> sources(nb);
+  for (size_t b = 0; b < nb; ++b) {
+    const BodyModel& bm = model.bodies[b];
+    const int m = bm.n_modes();
+    BodyTrajectory bt;
+    bt.name = bm.name;
+    bt.fingerprint = bm.flexible ? bm.fingerprint : "";
+    for (Eigen::MatrixXd* M : {&bt.rdd, &bt.w, &bt.wd, &bt.g, &bt.position_m}) M->resize(n_out, 3);
+    bt.orientation.resize(n_out, 4);
+    for (Eigen::MatrixXd* M : {&bt.a, &bt.ad, &bt.add}) M->resize(n_out, m);
+    bt.damping_ratio = bm.damping_ratio.head(m);
+    bt.omega_rad_s = bm.omega_rad_s.head(m);
+    for (int j = 0; j < static_cast<int>(model.joints.size()); ++j) {
+      for (int s = 0; s < 2; ++s) {
+        const JointSide& js = model.joints[static_cast<size_t>(j)].side[static_cast<size_t>(s)];
+        if (js.body != static_cast<int>(b)) continue;
+        sources[b].push_back({j, s, -1});
+        Attachment at;
+        at.name = model.joints[static_cast<size_t>(j)].name;
+        at.node_id = js.node_id;
+        bt.attachments.push_back(at);
+      }
+    }
+    for (int l = 0; l < static_cast<int>(model.loads.size()); ++l) {
+      if (model.loads[static_cast<size_t>(l)].body != static_cast<int>(b)) continue;
+      sources[b].push_back({-1, 0, l});
+      Attachment at;
+      at.name = model.loads[static_cast<size_t>(l)].name;
+      at.node_id = model.loads[static_cast<size_t>(l)].node_id;
+      bt.attachments.push_back(at);
+    }
+    for (auto& at : bt.attachments) {
+      at.force_N.resize(n_out, 3);
+      at.moment_Nm.resize(n_out, 3);
+    }
+    tr.bodies.push_back(std::move(bt));
+  }
+
+  auto record = [&](long k, double t) {
+    const Dynamics d = sys.Solve(t, y);
+    tr.position_residual[k] = d.position_residual;
+    tr.velocity_residual[k] = d.velocity_residual;
+    tr.energy_J.row(k) = sys.Energy(y).transpose();
+    for (size_t b = 0; b < nb; ++b) {
+      const FloatingBody& body = sys.bodies()[b];
+      const BodyState& s = d.states[b];
+      const Eigen::VectorXd nu_dot = s.T * d.v_dot.segment(sys.v_offset(static_cast<int>(b)), body.nv());
+      BodyTrajectory& bt = tr.bodies[b];
+      const int m = body.n_modes();
+      bt.rdd.row(k) = nu_dot.head<3>().transpose();
+      bt.wd.row(k) = nu_dot.segment<3>(3).transpose();
+      bt.w.row(k) = s.omega.transpose();
+      bt.g.row(k) = (s.A.transpose() * model.gravity_m_s2).transpose();
+      bt.a.row(k) = s.a.transpose();
+      bt.ad.row(k) = s.ad.transpose();
+      bt.add.row(k) = nu_dot.tail(m).transpose();
+      bt.position_m.row(k) = s.r.transpose();
+      bt.orientation.row(k) = body.Orientation(s).transpose();
+      for (size_t i = 0; i < sources[b].size(); ++i) {
+        const AttachmentSource& src = sources[b][i];
+        Eigen::Vector3d F, M;
+        if (src.joint >= 0) {
+          sys.JointReaction(d, src.joint, src.side, t, F, M);
+        } else {
+          sys.LoadVector(model.loads[static_cast<size_t>(src.load)], s, t, F, M);
+        }
+        bt.attachments[i].force_N.row(k) = (s.A.transpose() * F).transpose();
+        bt.attachments[i].moment_Nm.row(k) = (s.A.transpose() * M).transpose();
+      }
+    }
+    int row = -1;
+    const double cond = sys.n_active_rows() ? sys.ConstraintConditioning(t, y, &row) : 1.0;
+    if (cond < result.worst_conditioning) {
+      result.worst_conditioning = cond;
+      result.worst_conditioning_time_s = t;
+      result.worst_conditioning_row = row >= 0 ? sys.constraints().RowLabel(row) : "";
+    }
+  };
+  // A failure of the integrator is explained from the state it reached.
+  auto advance = [&](double tout, double tstop) {
+    try {
+      ida.Advance(tout, tstop, y, yp);
+    } catch (const NumericalError& e) {
+      double t_fail = 0;
+      Eigen::VectorXd y_fail;
+      ida.Current(t_fail, y_fail);
+      std::string why = e.what();
+      if (y_fail.size() == sys.n()) {
+        int row = -1;
+        const double cond = sys.ConstraintConditioning(t_fail, y_fail, &row);
+        why += ". At t = " + Fmt(t_fail, "%.9g") + " s the constraint Jacobian has sigma_min/sigma_max = " +
+               Fmt(cond, "%.3g") + ", weakest along " + (row >= 0 ? sys.constraints().RowLabel(row) : "?");
+        if (cond < 1e-6) {
+          why += ": the mechanism is at or near a singular (toggle, dead-centre) position, where the joints lock or "
+                 "the driver cannot move it. Check the link lengths and the driver, or start away from that position.";
+        } else {
+          why += ". Likely cause: a very stiff or very fast scene; try a larger atol, or fewer modes.";
+        }
+      }
+      throw NumericalError(why);
+    }
+  };
+
+  double t_now = 0.0;
+  ida.Start(0.0, y, yp, mask);
+  size_t next_break = 0;
+  for (long k = 0; k < n_out; ++k) {
+    const double t_out = times[k];
+    while (next_break < breaks.size() && breaks[next_break] <= t_out) {
+      const double tb = breaks[next_break++];
+      if (tb > t_now) {
+        advance(tb, tb);
+        t_now = tb;
+      }
+      sys.Reinitialise(tb, y, yp);
+      ida.Start(tb, y, yp, mask);
+    }
+    if (t_out > t_now) {
+      advance(t_out, next_break < breaks.size() ? breaks[next_break] : 0.0);
+      t_now = t_out;
+    }
+    record(k, t_out);
+    progress.Update("t = " + Fmt(t_out) + " s of " + Fmt(times[n_out - 1]) + " s");
+  }
+  result.stats = ida.stats();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_wall).count();
+  return result;
+}
+
+}  // namespace flexstress::sim

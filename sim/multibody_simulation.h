@@ -1,0 +1,30 @@
+// Time integration of a multibody scene with IDA on a fixed output grid, and the trajectory of
+// every body in the body-frame terms of METHOD.md §2.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "common/progress.h"
+#include "common/trajectory_file.h"
+#include "sim/ida_integrator.h"
+#include "sim/multibody_system.h"
+#include "sim/scene.h"
+
+namespace flexstress::sim {
+
+struct MultibodyResult {
+  TrajectoryData trajectory;
+  IdaStats stats;
+  double seconds = 0;
+  std::vector<std::string> redundant_rows;   ///< constraint rows left out as dependent
+  double worst_conditioning = 1.0;           ///< smallest sigma_min/sigma_max of C over the outputs
+  double worst_conditioning_time_s = 0;
+  std::string worst_conditioning_row;
+};
+
+/// @throws NumericalError naming the time, the weakest joint and the likely cause when IDA fails.
+MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, const TimeSettings& time,
+                                  Progress& progress);
+
+}  // namespace flexstress::sim

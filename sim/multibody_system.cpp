@@ -1,0 +1,292 @@
+// The multibody DAE: residual, Jacobian, consistent initial conditions, accelerations.
+#include "sim/multibody_system.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <Eigen/Dense>
+
+#include "common/error.h"
+
+namespace flexstress::sim {
+namespace {
+std::string Sci(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+}  // namespace
+
+MultibodySystem::MultibodySystem(const MultibodyModel& model, Formulation f)
+    : model_(model), f_(f), constraints_(model.joints, model.drivers, f) {
+  for (const auto& b : model_.bodies) bodies_.emplace_back(&b, f);
+  for (const auto& b : bodies_) {
+    q_off_.push_back(nq_);
+    v_off_.push_back(nv_);
+    nq_ += b.nq();
+    nv_ += b.nv();
+  }
+  active_.resize(static_cast<size_t>(constraints_.n_rows()));
+  for (int r = 0; r < constraints_.n_rows(); ++r) active_[static_cast<size_t>(r)] = r;
+}
+
+std::vector<bool> MultibodySystem::DifferentialMask() const {
+  std::vector<bool> d(static_cast<size_t>(n()), false);
+  std::fill(d.begin(), d.begin() + nq_ + nv_, true);
+  return d;
+}
+
+std::vector<std::string> MultibodySystem::RedundantRows() const {
+  std::vector<std::string> out;
+  for (int r = 0; r < constraints_.n_rows(); ++r) {
+    if (!std::binary_search(active_.begin(), active_.end(), r)) out.push_back(constraints_.RowLabel(r));
+  }
+  return out;
+}
+
+std::vector<BodyState> MultibodySystem::States(const Eigen::Ref<const Eigen::VectorXd>& y) const {
+  std::vector<BodyState> s;
+  s.reserve(bodies_.size());
+  for (size_t b = 0; b < bodies_.size(); ++b) {
+    s.push_back(bodies_[b].Evaluate(y.segment(q_off_[b], bodies_[b].nq()), y.segment(nq_ + v_off_[b], bodies_[b].nv())));
+  }
+  return s;
+}
+
+ConstraintEval MultibodySystem::Constraints(const std::vector<BodyState>& s, double t, bool with_c2) const {
+  return constraints_.Evaluate(bodies_, s, v_off_, nv_, t, with_c2);
+}
+
+ConstraintEval MultibodySystem::Active(const ConstraintEval& all) const {
+  if (static_cast<int>(active_.size()) == constraints_.n_rows()) return all;
+  ConstraintEval e;
+  const auto idx = Eigen::Map<const Eigen::VectorXi>(active_.data(), static_cast<long>(active_.size()));
+  e.phi = all.phi(idx);
+  e.phi_t = all.phi_t(idx);
+  e.c2 = all.c2(idx);
+  e.C = all.C(idx, Eigen::all);
+  return e;
+}
+
+Eigen::MatrixXd MultibodySystem::MassMatrix(const std::vector<BodyState>& s) const {
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nv_, nv_);
+  for (size_t b = 0; b < bodies_.size(); ++b) {
+    M.block(v_off_[b], v_off_[b], bodies_[b].nv(), bodies_[b].nv()) = bodies_[b].MassMatrix(s[b]);
+  }
+  return M;
+}
+
+void MultibodySystem::LoadVector(const AppliedLoad& l, const BodyState& s, double t, Eigen::Vector3d& force,
+                                 Eigen::Vector3d& torque) const {
+  const Eigen::Vector3d d = (l.body_frame ? Eigen::Vector3d(s.A * l.direction) : l.direction) * l.history.Value(t);
+  force = l.torque ? Eigen::Vector3d::Zero() : d;
+  torque = l.torque ? d : Eigen::Vector3d::Zero();
+}
+
+Eigen::VectorXd MultibodySystem::Forces(const std::vector<BodyState>& s, double t) const {
+  Eigen::VectorXd Q(nv_);
+  for (size_t b = 0; b < bodies_.size(); ++b) {
+    Q.segment(v_off_[b], bodies_[b].nv()) = bodies_[b].Forces(s[b], model_.gravity_m_s2);
+  }
+  for (const auto& l : model_.loads) {
+    Eigen::Vector3d F, M;
+    const auto b = static_cast<size_t>(l.body);
+    LoadVector(l, s[b], t, F, M);
+    Q.segment(v_off_[b], bodies_[b].nv()) += bodies_[b].NodeLoad(s[b], l.node, F, M);
+  }
+  return Q;
+}
+
+void MultibodySystem::Residual(double t, const Eigen::Ref<const Eigen::VectorXd>& y,
+                               const Eigen::Ref<const Eigen::VectorXd>& yp, Eigen::Ref<Eigen::VectorXd> r) const {
+  const int nc = n_active_rows();
+  const auto v = y.segment(nq_, nv_);
+  const auto lambda = y.segment(nq_ + nv_, nc);
+  const auto mu = y.segment(nq_ + nv_ + nc, nc);
+  const std::vector<BodyState> s = States(y);
+  const ConstraintEval c = Active(Constraints(s, t, false));
+  const Eigen::VectorXd w = v + c.C.transpose() * mu;  // stabilised velocity
+  for (size_t b = 0; b < bodies_.size(); ++b) {
+    const int nqb = bodies_[b].nq();
+    r.segment(q_off_[b], nqb) =
+        yp.segment(q_off_[b], nqb) - bodies_[b].PositionRate(y.segment(q_off_[b], nqb), w.segment(v_off_[b], bodies_[b].nv()));
+  }
+  r.segment(nq_, nv_) = MassMatrix(s) * yp.segment(nq_, nv_) + c.C.transpose() * lambda - Forces(s, t);
+  r.segment(nq_ + nv_, nc) = c.C * v + c.phi_t;
+  r.segment(nq_ + nv_ + nc, nc) = c.phi;
+}
+
+void MultibodySystem::Jacobian(double t, double cj, const Eigen::Ref<const Eigen::VectorXd>& y,
+                               const Eigen::Ref<const Eigen::VectorXd>& yp, Eigen::Ref<Eigen::MatrixXd> J) const {
+  const int N = n(), nc = n_active_rows();
+  J.setZero();
+  Eigen::VectorXd r0(N), r1(N), yy = y;
+  Residual(t, y, yp, r0);
+  // Positions and velocities enter nonlinearly: forward differences, step scaled to the value.
+  for (int j = 0; j < nq_ + nv_; ++j) {
+    const double h = 1.5e-8 * std::max(std::abs(y[j]), 1.0);
+    yy[j] = y[j] + h;
+    Residual(t, yy, yp, r1);
+    J.col(j) = (r1 - r0) / (yy[j] - y[j]);
+    yy[j] = y[j];
+  }
+  // Multipliers and derivatives enter linearly: exact columns.
+  const std::vector<BodyState> s = States(y);
+  const ConstraintEval c = Active(Constraints(s, t, false));
+  J.block(nq_, nq_ + nv_, nv_, nc) = c.C.transpose();
+  for (int k = 0; k < nc; ++k) {
+    const Eigen::VectorXd w = c.C.row(k).transpose();
+    for (size_t b = 0; b < bodies_.size(); ++b) {
+      const int nqb = bodies_[b].nq();
+      J.block(q_off_[b], nq_ + nv_ + nc + k, nqb, 1) =
+          -bodies_[b].PositionRate(y.segment(q_off_[b], nqb), w.segment(v_off_[b], bodies_[b].nv()));
+    }
+  }
+  J.topLeftCorner(nq_, nq_).diagonal().array() += cj;
+  J.block(nq_, nq_, nv_, nv_) += cj * MassMatrix(s);
+}
+
+Dynamics MultibodySystem::Solve(double t, const Eigen::Ref<const Eigen::VectorXd>& y) const {
+  Dynamics d;
+  d.states = States(y);
+  const ConstraintEval all = Constraints(d.states, t, true);
+  const ConstraintEval c = Active(all);
+  const int nc = n_active_rows();
+  const auto v = y.segment(nq_, nv_);
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(nv_ + nc, nv_ + nc);
+  K.topLeftCorner(nv_, nv_) = MassMatrix(d.states);
+  K.block(0, nv_, nv_, nc) = c.C.transpose();
+  K.block(nv_, 0, nc, nv_) = c.C;
+  Eigen::VectorXd rhs(nv_ + nc);
+  rhs.head(nv_) = Forces(d.states, t);
+  rhs.tail(nc) = -c.c2;
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(K);
+  if (!lu.isInvertible()) {
+    throw NumericalError(model_.file + ": at t = " + Sci(t) +
+                         " s the equations of motion are singular: a body has no mass or inertia about a direction "
+                         "that no joint constrains, or the mechanism is locked");
+  }
+  const Eigen::VectorXd x = lu.solve(rhs);
+  d.v_dot = x.head(nv_);
+  d.lambda = Eigen::VectorXd::Zero(constraints_.n_rows());
+  for (int k = 0; k < nc; ++k) d.lambda[active_[static_cast<size_t>(k)]] = x[nv_ + k];
+  d.position_residual = all.phi.size() ? all.phi.cwiseAbs().maxCoeff() : 0.0;
+  d.velocity_residual = all.phi.size() ? (all.C * v + all.phi_t).cwiseAbs().maxCoeff() : 0.0;
+  return d;
+}
+
+void MultibodySystem::JointReaction(const Dynamics& d, int joint, int side, double t, Eigen::Vector3d& force,
+                                    Eigen::Vector3d& moment) const {
+  constraints_.Reaction(bodies_, d.states, joint, side, d.lambda, t, force, moment);
+}
+
+Eigen::Vector3d MultibodySystem::Energy(const Eigen::Ref<const Eigen::VectorXd>& y) const {
+  const std::vector<BodyState> s = States(y);
+  Eigen::Vector3d e = Eigen::Vector3d::Zero();
+  for (size_t b = 0; b < bodies_.size(); ++b) {
+    e[0] += bodies_[b].KineticEnergy(s[b]);
+    e[1] += bodies_[b].GravityPotential(s[b], model_.gravity_m_s2);
+    e[2] += bodies_[b].StrainEnergy(s[b]);
+  }
+  return e;
+}
+
+double MultibodySystem::ConstraintConditioning(double t, const Eigen::Ref<const Eigen::VectorXd>& y,
+                                               int* weakest_row) const {
+  const ConstraintEval c = Active(Constraints(States(y), t, false));
+  if (c.C.rows() == 0) return 1.0;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(c.C, Eigen::ComputeFullU);
+  const auto& sv = svd.singularValues();
+  if (weakest_row) {
+    const long last = std::min(c.C.rows(), c.C.cols()) - 1;
+    Eigen::Index k = 0;
+    svd.matrixU().col(last).cwiseAbs().maxCoeff(&k);
+    *weakest_row = active_[static_cast<size_t>(k)];
+  }
+  const double smax = sv[0];
+  const double smin = c.C.rows() > c.C.cols() ? 0.0 : sv[sv.size() - 1];
+  return smax > 0 ? smin / smax : 0.0;
+}
+
+void MultibodySystem::Assemble(double t, Eigen::VectorXd& q) const {
+  // Columns that the assembly may move: the rigid-body coordinates (modal coordinates stay 0).
+  std::vector<int> cols;
+  for (size_t b = 0; b < bodies_.size(); ++b) {
+    for (int k = 0; k < bodies_[b].nv() - bodies_[b].n_modes(); ++k) cols.push_back(v_off_[b] + k);
+  }
+  const auto cidx = Eigen::Map<const Eigen::VectorXi>(cols.data(), static_cast<long>(cols.size()));
+  double scale = 1.0;
+  for (const auto& b : model_.bodies) {
+    if (b.node_xyz_m.size()) scale = std::max(scale, b.node_xyz_m.cwiseAbs().maxCoeff());
+  }
+  const double tol = 1e-12 * scale;
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(nq_ + nv_);
+  ConstraintEval c;
+  for (int it = 0; it < 60; ++it) {
+    y.head(nq_) = q;
+    c = Constraints(States(y), t, false);
+    if (c.phi.size() == 0 || c.phi.cwiseAbs().maxCoeff() < tol) return;
+    const Eigen::MatrixXd Cr = c.C(Eigen::all, cidx);
+    const Eigen::VectorXd dx_r = Cr.completeOrthogonalDecomposition().solve(-c.phi);
+    Eigen::VectorXd dx = Eigen::VectorXd::Zero(nv_);
+    dx(cidx) = dx_r;
+    for (size_t b = 0; b < bodies_.size(); ++b) {
+      bodies_[b].Displace(q.segment(q_off_[b], bodies_[b].nq()), dx.segment(v_off_[b], bodies_[b].nv()));
+    }
+  }
+  Eigen::Index worst = 0;
+  const double res = c.phi.cwiseAbs().maxCoeff(&worst);
+  throw InputError(model_.file + ": the initial configuration cannot be assembled: after 60 Newton corrections of "
+                   "the given body positions, " + constraints_.RowLabel(static_cast<int>(worst)) + " is still off by " +
+                   Sci(res) + " (m or rad). Check the link lengths, the joint nodes and the initial positions and "
+                   "angles of the bodies.");
+}
+
+void MultibodySystem::InitialConditions(double t, Eigen::VectorXd& y, Eigen::VectorXd& yp) {
+  Eigen::VectorXd q(nq_), v(nv_);
+  for (size_t b = 0; b < bodies_.size(); ++b) {
+    q.segment(q_off_[b], bodies_[b].nq()) = bodies_[b].InitialPositions();
+    v.segment(v_off_[b], bodies_[b].nv()) = bodies_[b].InitialVelocities();
+  }
+  active_.clear();
+  for (int r = 0; r < constraints_.n_rows(); ++r) active_.push_back(r);
+  Assemble(t, q);
+  // Independent rows at the assembled configuration: column-pivoted QR of C^T.
+  Eigen::VectorXd qv(nq_ + nv_);
+  qv << q, v;
+  const ConstraintEval all = Constraints(States(qv), t, false);
+  if (all.C.rows() > 0) {
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(all.C.transpose());
+    qr.setThreshold(1e-10);
+    const long rank = qr.rank();
+    active_.clear();
+    for (long k = 0; k < rank; ++k) active_.push_back(qr.colsPermutation().indices()[k]);
+    std::sort(active_.begin(), active_.end());
+  }
+  // Velocities: minimum-norm correction of the guess onto C v + phi_t = 0.
+  const ConstraintEval c = Active(all);
+  if (c.C.rows() > 0) {
+    const Eigen::MatrixXd CCt = c.C * c.C.transpose();
+    v -= c.C.transpose() * CCt.ldlt().solve(c.C * v + c.phi_t);
+  }
+  y = Eigen::VectorXd::Zero(n());
+  y.head(nq_) = q;
+  y.segment(nq_, nv_) = v;
+  Reinitialise(t, y, yp);
+}
+
+void MultibodySystem::Reinitialise(double t, Eigen::VectorXd& y, Eigen::VectorXd& yp) const {
+  const int nc = n_active_rows();
+  const Dynamics d = Solve(t, y);
+  yp = Eigen::VectorXd::Zero(n());
+  for (size_t b = 0; b < bodies_.size(); ++b) {
+    yp.segment(q_off_[b], bodies_[b].nq()) =
+        bodies_[b].PositionRate(y.segment(q_off_[b], bodies_[b].nq()), y.segment(nq_ + v_off_[b], bodies_[b].nv()));
+  }
+  yp.segment(nq_, nv_) = d.v_dot;
+  for (int k = 0; k < nc; ++k) y[nq_ + nv_ + k] = d.lambda[active_[static_cast<size_t>(k)]];
+  y.segment(nq_ + nv_ + nc, nc).setZero();
+}
+
+}  // namespace flexstress::sim
