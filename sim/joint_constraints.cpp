@@ -55,7 +55,7 @@ std::string ConstraintSet::RowLabel(int r) const {
   static const char* kAxis[] = {"x", "y", "z"};
   std::string what;
   switch (row.kind) {
-    case RowKind::kPointAlong: what = std::string(kAxis[row.a]) + "-position"; break;
+    case RowKind::kPointAlong: what = std::string(kAxis[row.a]) + "1-position"; break;
     case RowKind::kDot: what = std::string("orientation (") + kAxis[row.a] + "1 . " + kAxis[row.b] + "2)"; break;
     case RowKind::kSlide: what = row.driven ? "driven slide" : std::string("slide normal ") + kAxis[row.a] + "1"; break;
     case RowKind::kDrivenAngle: what = "driven angle"; break;
@@ -97,12 +97,16 @@ ConstraintSet::RowValue ConstraintSet::EvaluateRow(const Row& row, const std::ar
   const PointKinematics& P1 = k[1].point;
   switch (row.kind) {
     case RowKind::kPointAlong: {
-      const Eigen::Vector3d d = Eigen::Vector3d::Unit(row.a);
-      r.phi = d.dot(P0.value - P1.value);
-      r.C[0] = d.transpose() * P0.J;
-      r.C[1] = -d.transpose() * P1.J;
-      if (with_c2) r.c2 = d.dot(P0.bias - P1.bias);
-      r.f = {d, -d};
+      // Along an axis of side 0's joint frame, which moves with that body: a row that is
+      // redundant at the start (two pins on one body) stays the same row as the body turns.
+      const PointKinematics& E = k[0].e[static_cast<size_t>(row.a)];
+      const Eigen::Vector3d d = P0.value - P1.value, dd = P0.rate - P1.rate;
+      r.phi = E.value.dot(d);
+      r.C[0] = E.value.transpose() * P0.J + d.transpose() * E.J;
+      r.C[1] = -E.value.transpose() * P1.J;
+      if (with_c2) r.c2 = E.value.dot(P0.bias - P1.bias) + d.dot(E.bias) + 2 * E.rate.dot(dd);
+      r.f = {E.value, -E.value};
+      r.m = {E.value.cross(d), Eigen::Vector3d::Zero()};
       break;
     }
     case RowKind::kDot: {
@@ -184,6 +188,15 @@ ConstraintEval ConstraintSet::Evaluate(const std::vector<FloatingBody>& bodies, 
     }
   }
   return e;
+}
+
+double ConstraintSet::RelativeAngle(const std::vector<FloatingBody>& bodies, const std::vector<BodyState>& states,
+                                   int joint, Eigen::Vector3d* axis, Eigen::Vector3d* point) const {
+  const JointModel& j = joints_[static_cast<size_t>(joint)];
+  const SideKinematics k0 = Side(bodies, states, j.side[0]), k1 = Side(bodies, states, j.side[1]);
+  if (axis) *axis = k0.e[2].value;
+  if (point) *point = k1.point.value;
+  return std::atan2(k1.e[0].value.dot(k0.e[1].value), k1.e[0].value.dot(k0.e[0].value));
 }
 
 void ConstraintSet::Reaction(const std::vector<FloatingBody>& bodies, const std::vector<BodyState>& states, int joint,

@@ -64,6 +64,10 @@ class ConstraintSet {
   /// `offsets[b]` is body b's first column in v.
   ConstraintEval Evaluate(const std::vector<FloatingBody>& bodies, const std::vector<BodyState>& states,
                           const std::vector<int>& offsets, int nv, double t, bool with_c2) const;
+  /// Angle (rad, in (-pi, pi]) from side 0's reference to side 1's about side 0's axis, and the
+  /// axis (inertial) and point of the joint: what a revolute driver prescribes.
+  double RelativeAngle(const std::vector<FloatingBody>& bodies, const std::vector<BodyState>& states, int joint,
+                       Eigen::Vector3d* axis = nullptr, Eigen::Vector3d* point = nullptr) const;
   /// Force and moment (inertial) that joint j applies to the body on `side`, from the multipliers
   /// of all rows (the generalised constraint force is -C^T lambda).
   void Reaction(const std::vector<FloatingBody>& bodies, const std::vector<BodyState>& states, int joint, int side,
@@ -74,7 +78,7 @@ class ConstraintSet {
   struct Row {
     int joint;
     RowKind kind;
-    int a = 0, b = 0;          ///< kPointAlong: inertial axis; kDot: vector a of side 0, vector b of side 1; kSlide: vector a of side 0
+    int a = 0, b = 0;          ///< kPointAlong: axis of side 0's frame; kDot: vector a of side 0, vector b of side 1; kSlide: vector a of side 0
     bool driven = false;       ///< kSlide: target is the driver's slide
   };
   struct SideKinematics {

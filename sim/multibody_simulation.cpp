@@ -148,7 +148,10 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
       result.worst_conditioning_row = row >= 0 ? sys.constraints().RowLabel(row) : "";
     }
   };
-  // A failure of the integrator is explained from the state it reached.
+  // A failure of the integrator is explained from the state it reached; the constraint
+  // conditioning is judged against the start, since a sound mechanism may have sigma_min/sigma_max
+  // of only 1e-2 by its proportions.
+  const double start_conditioning = sys.n_active_rows() ? sys.ConstraintConditioning(0.0, y, nullptr) : 1.0;
   auto advance = [&](double tout, double tstop) {
     try {
       ida.Advance(tout, tstop, y, yp);
@@ -161,8 +164,8 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
         int row = -1;
         const double cond = sys.ConstraintConditioning(t_fail, y_fail, &row);
         why += ". At t = " + Fmt(t_fail, "%.9g") + " s the constraint Jacobian has sigma_min/sigma_max = " +
-               Fmt(cond, "%.3g") + ", weakest along " + (row >= 0 ? sys.constraints().RowLabel(row) : "?");
-        if (cond < 1e-6) {
+               Fmt(cond, "%.3g") + " (" + Fmt(start_conditioning, "%.3g") + " at the start), weakest along " + (row >= 0 ? sys.constraints().RowLabel(row) : "?");
+        if (cond < 1e-2 * start_conditioning) {
           why += ": the mechanism is at or near a singular (toggle, dead-centre) position, where the joints lock or "
                  "the driver cannot move it. Check the link lengths and the driver, or start away from that position.";
         } else {
@@ -173,6 +176,7 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
     }
   };
 
+  result.start_conditioning = start_conditioning;
   double t_now = 0.0;
   ida.Start(0.0, y, yp, mask);
   size_t next_break = 0;

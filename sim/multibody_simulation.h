@@ -18,6 +18,7 @@ struct MultibodyResult {
   IdaStats stats;
   double seconds = 0;
   std::vector<std::string> redundant_rows;   ///< constraint rows left out as dependent
+  double start_conditioning = 1.0;           ///< sigma_min/sigma_max of C at t = 0
   double worst_conditioning = 1.0;           ///< smallest sigma_min/sigma_max of C over the outputs
   double worst_conditioning_time_s = 0;
   std::string worst_conditioning_row;

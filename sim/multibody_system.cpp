@@ -209,12 +209,44 @@ double MultibodySystem::ConstraintConditioning(double t, const Eigen::Ref<const 
   return smax > 0 ? smin / smax : 0.0;
 }
 
-void MultibodySystem::Assemble(double t, Eigen::VectorXd& q) const {
-  // Columns that the assembly may move: the rigid-body coordinates (modal coordinates stay 0).
+std::vector<int> MultibodySystem::RigidColumns() const {
   std::vector<int> cols;
   for (size_t b = 0; b < bodies_.size(); ++b) {
     for (int k = 0; k < bodies_[b].nv() - bodies_[b].n_modes(); ++k) cols.push_back(v_off_[b] + k);
   }
+  return cols;
+}
+
+void MultibodySystem::AlignDrivenBodies(double t, Eigen::VectorXd& q) const {
+  // Turn the body on side 1 of each driven revolute joint about the joint so that the guess
+  // already has the driver's initial angle (the user gives the crank angle once, in the driver).
+  for (const auto& d : constraints_.drivers()) {
+    const JointModel& j = constraints_.joints()[static_cast<size_t>(d.joint)];
+    const int b = j.side[1].body;
+    if (j.type != JointType::kRevolute || b < 0) continue;
+    Eigen::VectorXd qv = Eigen::VectorXd::Zero(nq_ + nv_);
+    qv.head(nq_) = q;
+    const std::vector<BodyState> s = States(qv);
+    Eigen::Vector3d axis, point;
+    const double turn = std::remainder(d.motion.Value(t) - constraints_.RelativeAngle(bodies_, s, d.joint, &axis, &point),
+                                       2 * M_PI);
+    const BodyState& st = s[static_cast<size_t>(b)];
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(turn, axis).toRotationMatrix();
+    const auto& body = bodies_[static_cast<size_t>(b)];
+    Eigen::VectorXd dx = Eigen::VectorXd::Zero(body.nv());
+    dx.head<3>() = R * (st.r - point) + point - st.r;
+    if (body.formulation() == Formulation::kPlanar) {
+      dx[2] = turn * axis.z();
+    } else {
+      dx.segment<3>(3) = st.A.transpose() * axis * turn;
+    }
+    body.Displace(q.segment(q_off_[static_cast<size_t>(b)], body.nq()), dx);
+  }
+}
+
+void MultibodySystem::Assemble(double t, Eigen::VectorXd& q) const {
+  // The assembly moves the rigid-body coordinates only (modal coordinates stay 0).
+  const std::vector<int> cols = RigidColumns();
   const auto cidx = Eigen::Map<const Eigen::VectorXi>(cols.data(), static_cast<long>(cols.size()));
   double scale = 1.0;
   for (const auto& b : model_.bodies) {
@@ -251,7 +283,25 @@ void MultibodySystem::InitialConditions(double t, Eigen::VectorXd& y, Eigen::Vec
   }
   active_.clear();
   for (int r = 0; r < constraints_.n_rows(); ++r) active_.push_back(r);
+  AlignDrivenBodies(t, q);
   Assemble(t, q);
+  // sin(angle - f) = 0 has a second root half a turn away: refuse it rather than run the
+  // mechanism from the wrong position.
+  {
+    Eigen::VectorXd qv0 = Eigen::VectorXd::Zero(nq_ + nv_);
+    qv0.head(nq_) = q;
+    const std::vector<BodyState> s = States(qv0);
+    for (const auto& d : constraints_.drivers()) {
+      const JointModel& j = constraints_.joints()[static_cast<size_t>(d.joint)];
+      if (j.type != JointType::kRevolute) continue;
+      const double err = std::remainder(constraints_.RelativeAngle(bodies_, s, d.joint) - d.motion.Value(t), 2 * M_PI);
+      if (std::abs(err) > 1e-6) {
+        throw InputError(model_.file + ": driver '" + d.name + "': the assembly closed the loop with joint '" + j.name +
+                         "' turned " + Sci(err * 180 / M_PI) + " deg away from the driver's initial angle; give the "
+                         "bodies initial angles (angle_deg) closer to the intended position");
+      }
+    }
+  }
   // Independent rows at the assembled configuration: column-pivoted QR of C^T.
   Eigen::VectorXd qv(nq_ + nv_);
   qv << q, v;
@@ -264,11 +314,16 @@ void MultibodySystem::InitialConditions(double t, Eigen::VectorXd& y, Eigen::Vec
     for (long k = 0; k < rank; ++k) active_.push_back(qr.colsPermutation().indices()[k]);
     std::sort(active_.begin(), active_.end());
   }
-  // Velocities: minimum-norm correction of the guess onto C v + phi_t = 0.
+  // Velocities: minimum-norm correction of the guessed rigid-body velocities onto
+  // C v + phi_t = 0. Modal velocities stay zero: a correction there would start a high
+  // (e.g. axial) mode ringing at the first step.
   const ConstraintEval c = Active(all);
   if (c.C.rows() > 0) {
-    const Eigen::MatrixXd CCt = c.C * c.C.transpose();
-    v -= c.C.transpose() * CCt.ldlt().solve(c.C * v + c.phi_t);
+    const std::vector<int> cols = RigidColumns();
+    const auto cidx = Eigen::Map<const Eigen::VectorXi>(cols.data(), static_cast<long>(cols.size()));
+    const Eigen::MatrixXd Cr = c.C(Eigen::all, cidx);
+    const Eigen::VectorXd dv = Cr.completeOrthogonalDecomposition().solve(-(c.C * v + c.phi_t));
+    v(cidx) += dv;
   }
   y = Eigen::VectorXd::Zero(n());
   y.head(nq_) = q;

@@ -98,6 +98,9 @@ class MultibodySystem {
   Eigen::VectorXd Forces(const std::vector<BodyState>& s, double t) const;
   ConstraintEval Constraints(const std::vector<BodyState>& s, double t, bool with_c2) const;
   void Assemble(double t, Eigen::VectorXd& q) const;
+  void AlignDrivenBodies(double t, Eigen::VectorXd& q) const;
+  /// v-space columns of the rigid-body (non-modal) coordinates.
+  std::vector<int> RigidColumns() const;
 
   const MultibodyModel& model_;
   Formulation f_;

@@ -85,9 +85,9 @@ static SimSummary RunMultibody(const SimOptions& options, const Scene& scene, Pr
                 std::to_string(r.stats.jacobian_evals) + " Jacobians, " + std::to_string(r.stats.error_test_failures) +
                 " error-test failures, " + Fmt(r.seconds) + " s; max constraint residual " +
                 Fmt(tr.position_residual.maxCoeff()) + " (position), " + Fmt(tr.velocity_residual.maxCoeff()) + " (velocity)");
-  if (r.worst_conditioning < 1e-6) {
+  if (r.worst_conditioning < 1e-2 * r.start_conditioning) {
     progress.Line("warning: at t = " + Fmt(r.worst_conditioning_time_s) + " s the constraints were nearly singular "
-                  "(sigma_min/sigma_max = " + Fmt(r.worst_conditioning) + ", weakest along " + r.worst_conditioning_row +
+                  "(sigma_min/sigma_max = " + Fmt(r.worst_conditioning) + ", " + Fmt(r.start_conditioning) + " at the start, weakest along " + r.worst_conditioning_row +
                   "): the mechanism passed close to a toggle position; check the reactions there");
   }
   Provenance p{"flexstress-sim", options.Describe(),

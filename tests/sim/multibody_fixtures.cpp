@@ -41,7 +41,7 @@ std::string FourBarSceneToml(const FourBarSpec& s) {
   t << "[scene]\nkind = \"multibody\"\nformulation = \"" << s.formulation << "\"\ngravity_m_s2 = [0, " << s.gravity_y
     << ", 0]\n[time]\nt_end_cycles = " << s.cycles << "\noutputs_per_cycle = " << s.outputs_per_cycle
     << "\nrtol = " << s.rtol << "\natol = " << s.atol << "\n";
-  Rod(t, "crank", s.crank_kg, 0.1080, 2);
+  Rod(t, "crank", s.crank_kg, s.crank_m, 2);
   // Guesses only: the assembly closes the loop.
   const char* pose[2] = {"position_m = [0.108, 0, 0]\nangle_deg = 60\n", "position_m = [0.254, 0, 0]\nangle_deg = 100\n"};
   const std::string names[2] = {"coupler", "follower"};
@@ -51,7 +51,7 @@ std::string FourBarSceneToml(const FourBarSpec& s) {
         << (k == 0 ? s.coupler_modes : s.follower_modes) << "\"\nmodes_used = " << s.modes_used
         << "\ndamping_ratio = " << s.damping_ratio << "\n" << pose[k];
     } else {
-      Rod(t, names[k], k == 0 ? s.coupler_kg : s.follower_kg, 0.2794, 21, pose[k]);
+      Rod(t, names[k], k == 0 ? s.coupler_kg : s.follower_kg, k == 0 ? 0.2794 : s.follower_m, 21, pose[k]);
       if (k == 0) {
         t << "[[bodies.point_masses]]\nnode = 1\nmass_kg = " << s.pin_B_kg << "\n[[bodies.point_masses]]\nnode = 21\nmass_kg = "
           << s.pin_C_kg << "\n";
@@ -60,7 +60,8 @@ std::string FourBarSceneToml(const FourBarSpec& s) {
   }
   t << "[[joints]]\nname = \"A\"\ntype = \"revolute\"\nbody1 = \"ground\"\npoint1_m = [0, 0, 0]\nbody2 = \"crank\"\nnode2 = 1\n"
     << "[[joints]]\nname = \"B\"\ntype = \"revolute\"\nbody1 = \"crank\"\nnode1 = 2\nbody2 = \"coupler\"\nnode2 = 1\n"
-    << "[[joints]]\nname = \"C\"\ntype = \"revolute\"\nbody1 = \"coupler\"\nnode1 = 21\nbody2 = \"follower\"\nnode2 = 21\n"
+    << "[[joints]]\nname = \"C\"\ntype = \"revolute\"\nbody1 = \"coupler\"\nnode1 = " << s.link_last_node
+    << "\nbody2 = \"follower\"\nnode2 = " << s.link_last_node << "\n"
     << "[[joints]]\nname = \"D\"\ntype = \"revolute\"\nbody1 = \"ground\"\npoint1_m = [" << s.ground_m
     << ", 0, 0]\nbody2 = \"follower\"\nnode2 = 1\n"
     << "[[drivers]]\nname = \"crank\"\njoint = \"A\"\nmotion = \"constant_speed\"\nspeed_rpm = " << s.rpm

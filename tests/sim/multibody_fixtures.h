@@ -17,7 +17,7 @@ struct LinkSpec {
   double rho_kg_m3 = 2711.52;
   double A_m2 = 4.065e-5;
   double Iz_m4 = 8.673e-12;
-  int elements = 12;
+  int elements = 20;
   int modes = 4;
   double end_mass_1_kg = 0, end_mass_2_kg = 0;  ///< point masses at the two pins
 };
@@ -38,6 +38,8 @@ struct FourBarSpec {
   double crank_kg = 0.011905, coupler_kg = 0.030818, follower_kg = 0.030818;
   double pin_B_kg = 0.045158, pin_C_kg = 0.037513;
   double ground_m = 0.254;           ///< follower pivot x
+  double crank_m = 0.1080, follower_m = 0.2794;
+  int link_last_node = 21;           ///< node of the coupler and follower at pin C
   double initial_crank_deg = 0.0;
 };
 std::string FourBarSceneToml(const FourBarSpec& s);
