@@ -123,6 +123,7 @@ void IdaIntegrator::Start(double t0, const Eigen::VectorXd& y0, const Eigen::Vec
     s.Check(IDASetLinearSolver(s.mem, s.LS, s.A), "IDASetLinearSolver", t0);
     if (s.jacobian) s.Check(IDASetJacFn(s.mem, JacobianThunk), "IDASetJacFn", t0);
     s.Check(IDASetMaxNumSteps(s.mem, s.settings.max_steps), "IDASetMaxNumSteps", t0);
+    if (s.settings.max_order != 5) s.Check(IDASetMaxOrd(s.mem, s.settings.max_order), "IDASetMaxOrd", t0);
     if (s.settings.max_step_s > 0) s.Check(IDASetMaxStep(s.mem, s.settings.max_step_s), "IDASetMaxStep", t0);
     s.started = true;
   } else {

@@ -19,6 +19,7 @@ struct IdaSettings {
   long max_steps = 500000;  ///< per output interval
   /// Leave algebraic variables out of the error test (needed for index-2 multipliers).
   bool suppress_algebraic = false;
+  int max_order = 5;  ///< BDF order limit (IDA's default 5)
   /// Per-component absolute tolerances (empty: atol for all).
   Eigen::VectorXd atol_vector;
 };

@@ -105,8 +105,8 @@ ConstraintSet::RowValue ConstraintSet::EvaluateRow(const Row& row, const std::ar
       r.C[0] = E.value.transpose() * P0.J + d.transpose() * E.J;
       r.C[1] = -E.value.transpose() * P1.J;
       if (with_c2) r.c2 = E.value.dot(P0.bias - P1.bias) + d.dot(E.bias) + 2 * E.rate.dot(dd);
+      // The points coincide (d is the constraint residual): the row transmits a force only.
       r.f = {E.value, -E.value};
-      r.m = {E.value.cross(d), Eigen::Vector3d::Zero()};
       break;
     }
     case RowKind::kDot: {

@@ -369,6 +369,8 @@ void ParseMultibodyScene(TomlTable& root, Scene& s, const std::map<std::string, 
                                                   : need_period("outputs_per_cycle") / t.GetPositive("outputs_per_cycle");
     s.time.rtol = t.GetPositive("rtol", 1e-8);
     s.time.atol = t.GetPositive("atol", 1e-10);
+    s.time.max_order = static_cast<int>(t.GetInt("max_order", 4));
+    if (s.time.max_order < 1 || s.time.max_order > 5) t.Fail("max_order", "the BDF order limit must be 1 to 5");
     t.RejectUnknownKeys();
   }
   root.RejectUnknownKeys();

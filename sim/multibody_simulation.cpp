@@ -37,12 +37,21 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
   settings.rtol = time.rtol;
   settings.atol = time.atol;
   settings.suppress_algebraic = true;
-  // The multipliers are index-2 variables: left out of the error test, and (weight ~0) out of the
-  // Newton convergence test, where their corrections scale with 1/h and would stall the step
-  // size near zero (Brenan, Campbell & Petzold 1996, §5.4). The reported reactions are solved
-  // from the index-1 system at each output instead (MultibodySystem::Solve).
+  // The multipliers are index-2 variables: left out of the error test. In the Newton convergence
+  // test their corrections scale with 1/h: a tight absolute tolerance stalls the step size near
+  // zero at the start, a very loose one lets unconverged multipliers pollute the velocities and
+  // costs bursts of error-test failures at tight rtol (measured, docs/multibody.md). 1e-2 of the
+  // initial multipliers (forces, torques) sits well inside the window that works; mu, zero on
+  // the exact solution, only needs to be small against the positions' tolerance.
+  const int nc = sys.n_active_rows();
+  const double lambda_scale = nc ? y.segment(sys.nq() + sys.nv(), nc).cwiseAbs().maxCoeff() : 0.0;
   settings.atol_vector = Eigen::VectorXd::Constant(sys.n(), time.atol);
-  settings.atol_vector.tail(sys.n() - sys.nq() - sys.nv()).setConstant(1e6);
+  settings.atol_vector.segment(sys.nq() + sys.nv(), nc).setConstant(std::max(1e-2 * lambda_scale, time.atol));
+  settings.atol_vector.tail(nc).setConstant(1e6);
+  // BDF5 is stable only in a 52 degree sector around the negative real axis; lightly damped
+  // modes sit near the imaginary axis, and at tight rtol IDA's order-5 steps there fell into
+  // bursts of error-test failures (measured: 75k steps instead of 26k; docs/multibody.md).
+  settings.max_order = time.max_order;
   auto residual = [&sys](double t, const Eigen::Ref<const Eigen::VectorXd>& yy, const Eigen::Ref<const Eigen::VectorXd>& yyp,
                          Eigen::Ref<Eigen::VectorXd> r) { sys.Residual(t, yy, yyp, r); };
   auto jacobian = [&sys](double t, double cj, const Eigen::Ref<const Eigen::VectorXd>& yy,

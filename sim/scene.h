@@ -24,6 +24,7 @@ struct TimeSettings {
   double output_step_s = 0;
   double rtol = 1e-8;
   double atol = 1e-12;
+  int max_order = 4;   ///< BDF order limit (multibody scenes)
 };
 
 struct SceneBody {
