@@ -32,6 +32,19 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
   sys.InitialConditions(0.0, y, yp);
   MultibodyResult result;
   result.redundant_rows = sys.RedundantRows();
+  result.n_coordinates = sys.nv();
+  for (const auto& b : sys.bodies()) result.n_modal += b.n_modes();
+  result.n_independent_rows = sys.n_active_rows();
+  progress.Line("mechanism: " + std::to_string(result.n_coordinates - result.n_modal - result.n_independent_rows) +
+                " rigid-body degrees of freedom left by the joints and drivers, " + std::to_string(result.n_modal) +
+                " modal; " + std::to_string(result.n_independent_rows) + " independent constraint rows");
+  if (!result.redundant_rows.empty()) {
+    std::string rows;
+    for (const auto& s : result.redundant_rows) rows += "\n  " + s;
+    progress.Line(std::to_string(result.redundant_rows.size()) +
+                  " constraint rows are redundant at the assembled configuration and were left out (their reactions "
+                  "are reported as zero; the others carry the load):" + rows);
+  }
 
   IdaSettings settings;
   settings.rtol = time.rtol;

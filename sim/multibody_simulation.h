@@ -18,6 +18,9 @@ struct MultibodyResult {
   IdaStats stats;
   double seconds = 0;
   std::vector<std::string> redundant_rows;   ///< constraint rows left out as dependent
+  int n_coordinates = 0;                     ///< velocity coordinates (rigid-body and modal)
+  int n_modal = 0;                           ///< of which modal
+  int n_independent_rows = 0;                ///< constraint rows kept
   double start_conditioning = 1.0;           ///< sigma_min/sigma_max of C at t = 0
   double worst_conditioning = 1.0;           ///< smallest sigma_min/sigma_max of C over the outputs
   double worst_conditioning_time_s = 0;

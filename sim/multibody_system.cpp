@@ -165,7 +165,9 @@ Dynamics MultibodySystem::Solve(double t, const Eigen::Ref<const Eigen::VectorXd
   if (!lu.isInvertible()) {
     throw NumericalError(model_.file + ": at t = " + Sci(t) +
                          " s the equations of motion are singular: a body has no mass or inertia about a direction "
-                         "that no joint constrains, or the mechanism is locked");
+                         "that no joint constrains, or the mechanism is locked, or constraint rows found redundant at the start are "
+                         "not redundant here (a spatial model of a planar mechanism assembled at a dead-centre position: "
+                         "start it elsewhere or use the planar formulation)");
   }
   const Eigen::VectorXd x = lu.solve(rhs);
   d.v_dot = x.head(nv_);

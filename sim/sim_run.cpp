@@ -72,13 +72,6 @@ static SimSummary RunMultibody(const SimOptions& options, const Scene& scene, Pr
   summary.n_steps_out = r.trajectory.time_s.size();
   summary.stats = r.stats;
   summary.seconds = r.seconds;
-  if (!r.redundant_rows.empty()) {
-    std::string rows;
-    for (const auto& s : r.redundant_rows) rows += "\n  " + s;
-    progress.Line(std::to_string(r.redundant_rows.size()) +
-                  " constraint rows are redundant at the assembled configuration and were left out (their reactions "
-                  "are reported as zero; the others carry the load):" + rows);
-  }
   const TrajectoryData& tr = r.trajectory;
   progress.Done("integrated to t = " + Fmt(tr.time_s[tr.time_s.size() - 1]) + " s: " + std::to_string(r.stats.steps) +
                 " steps, " + std::to_string(r.stats.residual_evals) + " residuals, " +
