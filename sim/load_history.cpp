@@ -44,6 +44,9 @@ LoadHistory LoadHistory::ParseShape(TomlTable& t, double omega_ref_rad_s, const 
     if (t.Has("omega_rad_s") == t.Has("omega_ratio")) {
       t.Fail("history", "a harmonic load needs exactly one of omega_rad_s or omega_ratio (= Omega / omega_1)");
     }
+    if (t.Has("omega_ratio") && !(omega_ref_rad_s > 0)) {
+      t.Fail("omega_ratio", "the body has no modes to refer the ratio to: give omega_rad_s");
+    }
     omega = t.Has("omega_rad_s") ? t.GetPositive("omega_rad_s") : t.GetPositive("omega_ratio") * omega_ref_rad_s;
     return Harmonic(amplitude, omega, t.GetDouble("phase_rad", 0.0));
   }

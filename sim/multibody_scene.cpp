@@ -118,6 +118,7 @@ BodyModel ParseBody(TomlTable& b, const std::map<std::string, std::string>& over
   BodyModel body;
   body.name = b.GetString("name");
   if (body.name == "ground") b.Fail("name", "'ground' is the fixed frame; give the body another name");
+  if (body.name.empty() || body.name.find('/') != std::string::npos) b.Fail("name", "must be non-empty and without '/'");
   const std::string type = b.GetChoice("type", {"rigid", "flexible"});
   body.flexible = type == "flexible";
   std::string modes_path;
@@ -202,15 +203,16 @@ JointSide ParseSide(TomlTable& j, const std::vector<BodyModel>& bodies, int k) {
 DriverMotion ParseMotion(TomlTable& d, bool angular, const std::string& base_dir) {
   const std::string motion = d.GetChoice("motion", {"constant_speed", "polynomial", "table"});
   if (motion == "constant_speed") {
-    double speed = 0;
+    // Only the keys of this joint's kind are read, so another kind's key is an unknown key.
     const std::vector<std::string> keys =
         angular ? std::vector<std::string>{"speed_rpm", "speed_rad_s"} : std::vector<std::string>{"speed_m_s"};
     int given = 0;
     for (const auto& k : keys) given += d.Has(k) ? 1 : 0;
     if (given != 1) d.Fail("motion", "give exactly one of " + keys[0] + (angular ? " or " + keys[1] : std::string()));
-    if (d.Has("speed_rpm")) speed = d.GetDouble("speed_rpm") * 2 * M_PI / 60.0;
-    if (d.Has("speed_rad_s")) speed = d.GetDouble("speed_rad_s");
-    if (d.Has("speed_m_s")) speed = d.GetDouble("speed_m_s");
+    double speed = 0;
+    if (!angular) speed = d.GetDouble("speed_m_s");
+    else if (d.Has("speed_rpm")) speed = d.GetDouble("speed_rpm") * 2 * M_PI / 60.0;
+    else speed = d.GetDouble("speed_rad_s");
     double initial = 0;
     if (angular) {
       if (d.Has("initial_deg") && d.Has("initial_rad")) d.Fail("initial_deg", "give initial_deg or initial_rad, not both");
@@ -316,6 +318,9 @@ void ParseMultibodyScene(TomlTable& root, Scene& s, const std::map<std::string, 
   for (auto& d : root.GetTableArray("drivers")) {
     DriverModel dm;
     dm.name = d.GetString("name");
+    for (const auto& other : m.drivers) {
+      if (other.name == dm.name) d.Fail("name", "driver '" + dm.name + "' defined twice");
+    }
     const std::string joint = d.GetString("joint");
     for (size_t k = 0; k < m.joints.size(); ++k) {
       if (m.joints[k].name == joint) dm.joint = static_cast<int>(k);
@@ -345,6 +350,7 @@ void ParseMultibodyScene(TomlTable& root, Scene& s, const std::map<std::string, 
     if (load.node < 0) l.Fail("node", "body '" + body + "' has no node " + std::to_string(load.node_id));
     load.torque = l.GetChoice("kind", {"force", "torque"}, "force") == "torque";
     load.body_frame = l.GetChoice("frame", {"inertial", "body"}, "inertial") == "body";
+    if (!l.Has("direction")) l.Fail("direction", "required: the direction of the force or torque, e.g. [0, -1, 0]");
     load.direction = GetUnit(l, "direction", Eigen::Vector3d::UnitX());
     const double w1 = b.n_modes() ? b.omega_rad_s[0] : 0.0;
     load.history = LoadHistory::Parse(l, w1, base_dir, load.torque ? "amplitude_Nm" : "amplitude_N");

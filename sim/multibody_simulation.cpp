@@ -54,16 +54,16 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
   // test their corrections scale with 1/h: a tight absolute tolerance stalls the step size near
   // zero at the start, a very loose one lets unconverged multipliers pollute the velocities and
   // costs bursts of error-test failures at tight rtol (measured, docs/multibody.md). 1e-2 of the
-  // initial multipliers (forces, torques) sits well inside the window that works; mu, zero on
-  // the exact solution, only needs to be small against the positions' tolerance.
+  // force scale (the initial reactions, or the weights when those are zero) sits well inside the
+  // window that works. mu, zero on the exact solution, has the same 1/h scaling and is left out of
+  // the Newton test (a huge tolerance); the position constraints it enforces are still solved.
   const int nc = sys.n_active_rows();
-  const double lambda_scale = nc ? y.segment(sys.nq() + sys.nv(), nc).cwiseAbs().maxCoeff() : 0.0;
+  double weight = 0;
+  for (const auto& b : model.bodies) weight += b.inertia.mass_kg * std::max(model.gravity_m_s2.norm(), 1.0);
+  const double lambda_scale = std::max(nc ? y.segment(sys.nq() + sys.nv(), nc).cwiseAbs().maxCoeff() : 0.0, weight);
   settings.atol_vector = Eigen::VectorXd::Constant(sys.n(), time.atol);
   settings.atol_vector.segment(sys.nq() + sys.nv(), nc).setConstant(std::max(1e-2 * lambda_scale, time.atol));
   settings.atol_vector.tail(nc).setConstant(1e6);
-  // BDF5 is stable only in a 52 degree sector around the negative real axis; lightly damped
-  // modes sit near the imaginary axis, and at tight rtol IDA's order-5 steps there fell into
-  // bursts of error-test failures (measured: 75k steps instead of 26k; docs/multibody.md).
   settings.max_order = time.max_order;
   auto residual = [&sys](double t, const Eigen::Ref<const Eigen::VectorXd>& yy, const Eigen::Ref<const Eigen::VectorXd>& yyp,
                          Eigen::Ref<Eigen::VectorXd> r) { sys.Residual(t, yy, yyp, r); };

@@ -220,18 +220,22 @@ std::vector<int> MultibodySystem::RigidColumns() const {
 }
 
 void MultibodySystem::AlignDrivenBodies(double t, Eigen::VectorXd& q) const {
-  // Turn the body on side 1 of each driven revolute joint about the joint so that the guess
-  // already has the driver's initial angle (the user gives the crank angle once, in the driver).
+  // Turn the body on side 1 (or, if that is ground, side 0) of each driven revolute joint about
+  // the joint so that the guess already has the driver's initial angle (the user gives the crank
+  // angle once, in the driver).
   for (const auto& d : constraints_.drivers()) {
     const JointModel& j = constraints_.joints()[static_cast<size_t>(d.joint)];
-    const int b = j.side[1].body;
-    if (j.type != JointType::kRevolute || b < 0) continue;
+    if (j.type != JointType::kRevolute) continue;
+    const bool turn_side1 = j.side[1].body >= 0;
+    const int b = turn_side1 ? j.side[1].body : j.side[0].body;
+    if (b < 0) continue;
     Eigen::VectorXd qv = Eigen::VectorXd::Zero(nq_ + nv_);
     qv.head(nq_) = q;
     const std::vector<BodyState> s = States(qv);
     Eigen::Vector3d axis, point;
-    const double turn = std::remainder(d.motion.Value(t) - constraints_.RelativeAngle(bodies_, s, d.joint, &axis, &point),
-                                       2 * M_PI);
+    double turn = std::remainder(d.motion.Value(t) - constraints_.RelativeAngle(bodies_, s, d.joint, &axis, &point),
+                                 2 * M_PI);
+    if (!turn_side1) turn = -turn;
     const BodyState& st = s[static_cast<size_t>(b)];
     const Eigen::Matrix3d R = Eigen::AngleAxisd(turn, axis).toRotationMatrix();
     const auto& body = bodies_[static_cast<size_t>(b)];

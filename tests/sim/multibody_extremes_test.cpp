@@ -184,6 +184,15 @@ TEST(BadInput, SceneErrorsNameTheItemAndLeaveNoOutput) {
          return s.replace(p, 17, "type = \"fixed\"");
        },
        "only revolute (angle) and prismatic (slide) joints can be driven"},
+      {"planar formulation asked for a spatial joint",
+       [](std::string s) {
+         const std::string joint_d = "name = \"D\"\ntype = \"revolute\"";
+         s.replace(s.find("formulation = \"auto\""), std::string("formulation = \"auto\"").size(), "formulation = \"planar\"");
+         return s.replace(s.find(joint_d), joint_d.size(), "name = \"D\"\ntype = \"spherical\"");
+       },
+       "formulation = \"planar\" but joint 'D' is spherical"},
+      {"a slide speed on a revolute driver",
+       [](std::string s) { return s.replace(s.find("speed_rpm"), 9, "speed_m_s"); }, "give exactly one of speed_rpm or speed_rad_s"},
       {"a loop that cannot close",
        [](std::string s) { return s.replace(s.find("point1_m = [0.254"), 17, "point1_m = [1.254"); }, "cannot be assembled"},
   };

@@ -60,7 +60,10 @@ TEST(FlexiblePendulum, EnergyConservedUndampedAndDecreasingDamped) {
     // The link really deforms: strain energy reaches a visible fraction of the swing energy.
     EXPECT_GT(strain / scale, 1e-5);
     if (zeta == 0.0) {
-      EXPECT_LT((E.array() - E[0]).abs().maxCoeff() / scale, 1e-7) << "strain/swing " << strain / scale;
+      const double drift = (E.array() - E[0]).abs().maxCoeff() / scale;
+      EXPECT_LT(drift, 1e-7) << "strain/swing " << strain / scale;
+      std::printf("flexible pendulum: energy drift %.2e of the swing energy, peak strain energy %.2e of it\n", drift,
+                  strain / scale);
     } else {
       double rise = 0;
       for (long k = 1; k < E.size(); ++k) rise = std::max(rise, E[k] - E[k - 1]);
@@ -182,6 +185,8 @@ TEST_F(FlexibleFourBar, PlanarAndSpatialFormulationsAgree) {
     const double a_scale = bp.a.cwiseAbs().maxCoeff();
     EXPECT_GT(a_scale, 1e-6);
     EXPECT_TRUE(MatricesNear(bs.a, bp.a, 1e-6, a_scale)) << body;
+    std::printf("planar vs spatial, %s: max |a| difference %.2e of max |a|\n", body.c_str(),
+                (bs.a - bp.a).cwiseAbs().maxCoeff() / a_scale);
     EXPECT_TRUE(MatricesNear(bs.add, bp.add, 1e-5, bp.add.cwiseAbs().maxCoeff())) << body;
     const double rdd_scale = std::max(bp.rdd.cwiseAbs().maxCoeff(), 1.0);  // the follower's origin is fixed
     EXPECT_TRUE(MatricesNear(bs.rdd, bp.rdd, 1e-6, rdd_scale)) << body;
@@ -231,6 +236,7 @@ TEST_F(FlexibleFourBar, JacobianMatchesCentralDifferences) {
       worst = std::max(worst, (J.col(j) - Jfd.col(j)).cwiseAbs().maxCoeff() / scale);
     }
     EXPECT_LT(worst, 1e-5) << f;
+    std::printf("Jacobian %s: worst column error %.2e\n", f.c_str(), worst);
   }
 }
 

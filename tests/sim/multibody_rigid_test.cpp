@@ -119,7 +119,10 @@ TEST(Pendulum, SingleAndDoubleConserveEnergy) {
     const sim::MultibodyResult r = SimulateSceneFile(dir.path("p.toml"));
     const Eigen::VectorXd E = r.trajectory.energy_J.rowwise().sum();
     const double scale = 9.81 * 0.5 * links * links;  // |potential| at release
-    EXPECT_LT((E.array() - E[0]).abs().maxCoeff() / scale, 1e-7) << links << " links";
+    const double drift = (E.array() - E[0]).abs().maxCoeff() / scale;
+    EXPECT_LT(drift, 1e-7) << links << " links";
+    std::printf("pendulum, %d links: energy drift %.2e of m g L, position residual %.2e m\n", links, drift,
+                r.trajectory.position_residual.maxCoeff());
     EXPECT_LT(r.trajectory.position_residual.maxCoeff(), 1e-9);
     EXPECT_LT(r.trajectory.velocity_residual.maxCoeff(), 1e-9);
     // It really swung: the first link passed below its pivot.
