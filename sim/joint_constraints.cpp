@@ -199,6 +199,18 @@ double ConstraintSet::RelativeAngle(const std::vector<FloatingBody>& bodies, con
   return std::atan2(k1.e[0].value.dot(k0.e[1].value), k1.e[0].value.dot(k0.e[0].value));
 }
 
+Eigen::Vector2d ConstraintSet::FrameAlignment(const std::vector<FloatingBody>& bodies,
+                                              const std::vector<BodyState>& states, int joint) const {
+  const JointModel& j = joints_[static_cast<size_t>(joint)];
+  const SideKinematics k0 = Side(bodies, states, j.side[0]), k1 = Side(bodies, states, j.side[1]);
+  return {k0.e[0].value.dot(k1.e[0].value), k0.e[2].value.dot(k1.e[2].value)};
+}
+
+bool ConstraintSet::IsDriverRow(int row) const {
+  const Row& r = rows_[static_cast<size_t>(row)];
+  return r.kind == RowKind::kDrivenAngle || r.driven;
+}
+
 void ConstraintSet::Reaction(const std::vector<FloatingBody>& bodies, const std::vector<BodyState>& states, int joint,
                              int side, const Eigen::VectorXd& lambda, double t, Eigen::Vector3d& force,
                              Eigen::Vector3d& moment) const {

@@ -68,6 +68,12 @@ class ConstraintSet {
   /// axis (inertial) and point of the joint: what a revolute driver prescribes.
   double RelativeAngle(const std::vector<FloatingBody>& bodies, const std::vector<BodyState>& states, int joint,
                        Eigen::Vector3d* axis = nullptr, Eigen::Vector3d* point = nullptr) const;
+  /// (x0 . x1, z0 . z1) of the two joint frames: both +1 for a fixed or prismatic joint, and z0 . z1 = +1
+  /// for a spatial revolute, in the intended assembly (their rows also hold at -1).
+  Eigen::Vector2d FrameAlignment(const std::vector<FloatingBody>& bodies, const std::vector<BodyState>& states,
+                                 int joint) const;
+  /// True for the driver's own row (angle or slide).
+  bool IsDriverRow(int row) const;
   /// Force and moment (inertial) that joint j applies to the body on `side`, from the multipliers
   /// of all rows (the generalised constraint force is -C^T lambda).
   void Reaction(const std::vector<FloatingBody>& bodies, const std::vector<BodyState>& states, int joint, int side,

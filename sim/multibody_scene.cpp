@@ -96,8 +96,13 @@ void RigidFromProperties(TomlTable& b, BodyModel& body) {
   } else {
     b.Fail("inertia_kg_m2", "give [Ixx, Iyy, Izz] or [Ixx, Iyy, Izz, Ixy, Iyz, Izx] about the centre of mass");
   }
-  if (Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(J).eigenvalues().minCoeff() < 0) {
-    b.Fail("inertia_kg_m2", "the inertia tensor must be positive semi-definite");
+  // Principal moments of a real mass distribution are >= 0 and obey the triangle inequality
+  // I1 + I2 >= I3 (tolerance for round-off in the given numbers).
+  const Eigen::Vector3d I = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(J).eigenvalues();
+  const double tol = 1e-9 * std::max(J.trace(), 1e-300);
+  if (I.minCoeff() < -tol || I[0] + I[1] < I[2] - tol) {
+    b.Fail("inertia_kg_m2", "no mass distribution has these principal moments (they must be >= 0 and the two "
+                            "smaller must add up to at least the largest)");
   }
   body.inertia = InertiaInvariants::FromRigid(mass, com, J);
   auto points = b.GetTableArray("points");

@@ -250,6 +250,36 @@ void MultibodySystem::AlignDrivenBodies(double t, Eigen::VectorXd& q) const {
   }
 }
 
+void MultibodySystem::CheckAssembly(double t, const Eigen::VectorXd& q) const {
+  Eigen::VectorXd qv = Eigen::VectorXd::Zero(nq_ + nv_);
+  qv.head(nq_) = q;
+  const std::vector<BodyState> s = States(qv);
+  // sin(angle - f) = 0 has a second root half a turn away: refuse it rather than run the
+  // mechanism from the wrong position.
+  for (const auto& d : constraints_.drivers()) {
+    const JointModel& j = constraints_.joints()[static_cast<size_t>(d.joint)];
+    if (j.type != JointType::kRevolute) continue;
+    const double err = std::remainder(constraints_.RelativeAngle(bodies_, s, d.joint) - d.motion.Value(t), 2 * M_PI);
+    if (std::abs(err) > 1e-6) {
+      throw InputError(model_.file + ": driver '" + d.name + "': the assembly closed the loop with joint '" + j.name +
+                       "' turned " + Sci(err * 180 / M_PI) + " deg away from the driver's initial angle; give the "
+                       "bodies initial angles (angle_deg) closer to the intended position");
+    }
+  }
+  // The orientation rows (x0 . y1 = 0, z0 . x1 = z0 . y1 = 0) also hold with a frame turned over.
+  for (int j = 0; j < static_cast<int>(constraints_.joints().size()); ++j) {
+    const JointModel& jm = constraints_.joints()[static_cast<size_t>(j)];
+    const Eigen::Vector2d al = constraints_.FrameAlignment(bodies_, s, j);
+    const bool holds_x = jm.type == JointType::kFixed || jm.type == JointType::kPrismatic;
+    const bool holds_z = f_ == Formulation::kSpatial && jm.type != JointType::kSpherical;
+    if ((holds_x && al[0] < 0) || (holds_z && al[1] < 0)) {
+      throw InputError(model_.file + ": joint '" + jm.name + "': the assembly closed it with its two joint frames " +
+                       (holds_x && al[0] < 0 ? "pointing opposite ways (ref1 against ref2)" : "with opposite axes") +
+                       "; check axis1/ref1 and axis2/ref2, or the bodies' initial angles");
+    }
+  }
+}
+
 void MultibodySystem::Assemble(double t, Eigen::VectorXd& q) const {
   // The assembly moves the rigid-body coordinates only (modal coordinates stay 0).
   const std::vector<int> cols = RigidColumns();
@@ -291,23 +321,7 @@ void MultibodySystem::InitialConditions(double t, Eigen::VectorXd& y, Eigen::Vec
   for (int r = 0; r < constraints_.n_rows(); ++r) active_.push_back(r);
   AlignDrivenBodies(t, q);
   Assemble(t, q);
-  // sin(angle - f) = 0 has a second root half a turn away: refuse it rather than run the
-  // mechanism from the wrong position.
-  {
-    Eigen::VectorXd qv0 = Eigen::VectorXd::Zero(nq_ + nv_);
-    qv0.head(nq_) = q;
-    const std::vector<BodyState> s = States(qv0);
-    for (const auto& d : constraints_.drivers()) {
-      const JointModel& j = constraints_.joints()[static_cast<size_t>(d.joint)];
-      if (j.type != JointType::kRevolute) continue;
-      const double err = std::remainder(constraints_.RelativeAngle(bodies_, s, d.joint) - d.motion.Value(t), 2 * M_PI);
-      if (std::abs(err) > 1e-6) {
-        throw InputError(model_.file + ": driver '" + d.name + "': the assembly closed the loop with joint '" + j.name +
-                         "' turned " + Sci(err * 180 / M_PI) + " deg away from the driver's initial angle; give the "
-                         "bodies initial angles (angle_deg) closer to the intended position");
-      }
-    }
-  }
+  CheckAssembly(t, q);
   // Independent rows at the assembled configuration: column-pivoted QR of C^T.
   Eigen::VectorXd qv(nq_ + nv_);
   qv << q, v;
@@ -319,6 +333,16 @@ void MultibodySystem::InitialConditions(double t, Eigen::VectorXd& y, Eigen::Vec
     active_.clear();
     for (long k = 0; k < rank; ++k) active_.push_back(qr.colsPermutation().indices()[k]);
     std::sort(active_.begin(), active_.end());
+    // A driver's row found dependent means its motion is already fixed by other joints: the driver
+    // would be ignored (or fight a joint), not a harmless redundancy.
+    for (int r = 0; r < constraints_.n_rows(); ++r) {
+      if (std::binary_search(active_.begin(), active_.end(), r)) continue;
+      if (constraints_.IsDriverRow(r) || all.phi_t[r] != 0.0) {
+        throw InputError(model_.file + ": " + constraints_.RowLabel(r) +
+                         " is not independent of the other joints: the joints already fix the motion it prescribes "
+                         "(remove the driver or a joint)");
+      }
+    }
   }
   // Velocities: minimum-norm correction of the guessed rigid-body velocities onto
   // C v + phi_t = 0. Modal velocities stay zero: a correction there would start a high
@@ -330,6 +354,12 @@ void MultibodySystem::InitialConditions(double t, Eigen::VectorXd& y, Eigen::Vec
     const Eigen::MatrixXd Cr = c.C(Eigen::all, cidx);
     const Eigen::VectorXd dv = Cr.completeOrthogonalDecomposition().solve(-(c.C * v + c.phi_t));
     v(cidx) += dv;
+    // A row that only modal velocities can meet (rare): correct those too, rather than start IDA
+    // from an inconsistent state.
+    const Eigen::VectorXd rest = c.C * v + c.phi_t;
+    if (rest.cwiseAbs().maxCoeff() > 1e-12 * std::max(1.0, v.cwiseAbs().maxCoeff())) {
+      v += c.C.completeOrthogonalDecomposition().solve(-rest);
+    }
   }
   y = Eigen::VectorXd::Zero(n());
   y.head(nq_) = q;

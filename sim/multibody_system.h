@@ -99,6 +99,8 @@ class MultibodySystem {
   ConstraintEval Constraints(const std::vector<BodyState>& s, double t, bool with_c2) const;
   void Assemble(double t, Eigen::VectorXd& q) const;
   void AlignDrivenBodies(double t, Eigen::VectorXd& q) const;
+  /// Refuses an assembly on the wrong root of a driver or a turned-over joint frame.
+  void CheckAssembly(double t, const Eigen::VectorXd& q) const;
   /// v-space columns of the rigid-body (non-modal) coordinates.
   std::vector<int> RigidColumns() const;
 

@@ -1,6 +1,7 @@
 // Scene parsing.
 #include "sim/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -19,7 +20,13 @@ Scene LoadScene(const std::string& path, const std::map<std::string, std::string
     TomlTable peek = root.GetTable("scene");
     if (peek.GetChoice("kind", {"fixed_body", "multibody"}) == "multibody") {
       ParseMultibodyScene(root, s, modes_overrides, formulation_override);
+      std::vector<std::string> names;
+      for (const auto& b : s.multibody.bodies) names.push_back(b.name);
+      RequireKnownBodies(modes_overrides, names, path);
       return s;
+    }
+    if (!formulation_override.empty()) {
+      throw InputError("--formulation applies to kind = \"multibody\" scenes; " + path + " is a fixed_body scene");
     }
   }
   {
@@ -114,7 +121,21 @@ Scene LoadScene(const std::string& path, const std::map<std::string, std::string
     s.loads.push_back(std::move(load));
   }
   root.RejectUnknownKeys();
+  std::vector<std::string> names;
+  for (const auto& b : s.bodies) names.push_back(b.name);
+  RequireKnownBodies(modes_overrides, names, path);
   return s;
+}
+
+void RequireKnownBodies(const std::map<std::string, std::string>& modes_overrides, const std::vector<std::string>& bodies,
+                        const std::string& scene_file) {
+  for (const auto& [name, path] : modes_overrides) {
+    if (std::find(bodies.begin(), bodies.end(), name) != bodies.end()) continue;
+    std::string list;
+    for (const auto& b : bodies) list += (list.empty() ? "" : ", ") + b;
+    throw InputError("--modes " + name + "=" + path + ": " + scene_file + " has no body named '" + name +
+                     "' (bodies: " + list + ")");
+  }
 }
 
 }  // namespace flexstress::sim

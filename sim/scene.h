@@ -62,6 +62,11 @@ struct Scene {
 /// requested for a scene that is not planar, naming the item.
 Formulation ChooseFormulation(const MultibodyModel& m, const std::string& requested, std::string& reason);
 
+/// @throws InputError when a --modes override names no body of the scene (a misspelt name would
+/// otherwise leave the scene's own modes file in use without a word).
+void RequireKnownBodies(const std::map<std::string, std::string>& modes_overrides, const std::vector<std::string>& bodies,
+                        const std::string& scene_file);
+
 /// Parses the multibody part of a scene (called by LoadScene for kind = "multibody").
 void ParseMultibodyScene(TomlTable& root, Scene& s, const std::map<std::string, std::string>& modes_overrides,
                          const std::string& formulation_override);

@@ -17,7 +17,8 @@ flexstress_test(common_tests common/toml_table_test.cpp common/files_test.cpp)
 flexstress_test(fea_tests fea/beam_frequencies_test.cpp fea/static_test.cpp)
 flexstress_test(recover_tests recover/identities_test.cpp)
 flexstress_test(sim_tests sim/fourbar_reference_test.cpp sim/multibody_rigid_test.cpp sim/multibody_flexible_test.cpp
-                sim/multibody_extremes_test.cpp sim/multibody_joints_test.cpp)
+                sim/multibody_extremes_test.cpp sim/multibody_joints_test.cpp
+                sim/inertia_invariants_test.cpp)
 add_dependencies(sim_tests flexstress-sim)
 flexstress_test(pipeline_tests pipeline/beam_exact_test.cpp pipeline/bad_input_test.cpp pipeline/fourbar_trajectory_test.cpp)
 # The tools must exist before the CLI tests run.

@@ -193,6 +193,9 @@ TEST(BadInput, SceneErrorsNameTheItemAndLeaveNoOutput) {
        "formulation = \"planar\" but joint 'D' is spherical"},
       {"a slide speed on a revolute driver",
        [](std::string s) { return s.replace(s.find("speed_rpm"), 9, "speed_m_s"); }, "give exactly one of speed_rpm or speed_rad_s"},
+      {"an impossible inertia tensor",
+       [](std::string s) { return s.replace(s.find("inertia_kg_m2 = [0,"), 19, "inertia_kg_m2 = [1,"); },
+       "no mass distribution has these principal moments"},
       {"a loop that cannot close",
        [](std::string s) { return s.replace(s.find("point1_m = [0.254"), 17, "point1_m = [1.254"); }, "cannot be assembled"},
   };
@@ -205,6 +208,13 @@ TEST(BadInput, SceneErrorsNameTheItemAndLeaveNoOutput) {
     EXPECT_NE(r.output.find("s.toml"), std::string::npos) << c.what << ": names the file: " << r.output;
     EXPECT_FALSE(FileExists(dir.path("t.h5"))) << c.what;
   }
+  // A misspelt --modes body is refused instead of silently leaving the scene's modes file in use.
+  TempDir dir;
+  WriteText(dir.path("s.toml"), FourBarSceneToml(FourBarSpec{}));
+  const CommandResult r = RunTool("flexstress-sim", "--scene " + dir.path("s.toml") + " --modes couplr=x.h5 -o " +
+                                                        dir.path("t.h5") + " -q");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("has no body named 'couplr'"), std::string::npos) << r.output;
 }
 
 }  // namespace
