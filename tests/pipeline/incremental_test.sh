@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Incremental reruns of the beam pipeline (make -n after touching one input):
-# stress points -> recover only; a scene -> sim and recover, not fea; the body model -> all.
+# Incremental reruns of the beam and four-bar pipelines (make -n after touching one input):
+# stress points -> recover only; a scene -> sim and recover, not fea; a body model -> all that
+# depends on it (and, on the four-bar, not the other link's fea).
 set -euo pipefail
 build=$1
 runs=$(mktemp -d /tmp/flexstress-runs-XXXXXX)
@@ -25,4 +26,18 @@ touch pipelines/beam/beam.toml
 out=$(mk -n beam); check "model edited" "$out" "flexstress-fea modes" ""
 check "model edited" "$out" "flexstress-fea influence" ""
 check "model edited" "$out" "flexstress-sim" ""
+mk beam fourbar > /dev/null
+out=$(mk -n fourbar)
+[ -z "$(grep -E 'flexstress-(fea|sim|recover)' <<<"$out" || true)" ] || { echo "FAIL: up-to-date four-bar reruns stages"; fail=1; }
+touch pipelines/fourbar/points.toml
+out=$(mk -n fourbar); check "four-bar points edited" "$out" "flexstress-recover" "flexstress-sim\|flexstress-fea"
+mk fourbar > /dev/null
+touch pipelines/fourbar/scene.toml
+out=$(mk -n fourbar); check "four-bar scene edited (crank speed)" "$out" "flexstress-sim" "flexstress-fea"
+check "four-bar scene edited (crank speed)" "$out" "flexstress-recover" ""
+mk fourbar > /dev/null
+touch pipelines/fourbar/coupler.toml
+out=$(mk -n fourbar); check "coupler model edited" "$out" "flexstress-fea modes --model pipelines/fourbar/coupler.toml" "follower.toml"
+check "coupler model edited" "$out" "flexstress-fea influence --model pipelines/fourbar/coupler.toml" ""
+check "coupler model edited" "$out" "flexstress-sim" ""
 [ $fail -eq 0 ] && echo "incremental reruns: 1 passed, 0 failed" || { echo "incremental reruns: 0 passed, 1 failed"; exit 1; }

@@ -1,0 +1,93 @@
+#!/usr/bin/python3
+"""Table and Fig. 4-style plot of the four-bar: midspan stresses of coupler and follower over the
+last (steady) crank cycle by MAM, MDM (flexible-link trajectory) and QSR (rigid-link trajectory).
+
+Usage: fourbar_summary.py RUN_DIR SCENE
+Reads RUN_DIR/stress_modal.csv and RUN_DIR/stress_qsr.csv (flexstress-recover) and the scene's
+driver (crank speed, initial angle) and time settings; writes RUN_DIR/stress.csv (all steps, with
+a crank_deg column counted from the start, not wrapped), RUN_DIR/summary.txt and RUN_DIR/fourbar.png.
+"""
+import csv
+import os
+import sys
+import tomllib
+
+POINTS = ["coupler_mid", "follower_mid"]
+METHODS = ["mam", "mdm", "qsr"]
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    header, data = rows[0], [[float(x) for x in r] for r in rows[1:]]
+    return {name: [r[k] for r in data] for k, name in enumerate(header)}
+
+
+def main():
+    run_dir, scene_path = sys.argv[1], sys.argv[2]
+    with open(scene_path, "rb") as f:
+        scene = tomllib.load(f)
+    drv = scene["drivers"][0]
+    rpm, initial_deg = drv["speed_rpm"], drv.get("initial_deg", 0.0)
+    cycles, per_cycle = scene["time"]["t_end_cycles"], scene["time"]["outputs_per_cycle"]
+    modal, qsr = read_csv(os.path.join(run_dir, "stress_modal.csv")), read_csv(os.path.join(run_dir, "stress_qsr.csv"))
+    t = modal["t_s"]
+    if len(qsr["t_s"]) != len(t) or max(abs(a - b) for a, b in zip(t, qsr["t_s"])) > 1e-12:
+        sys.exit("fourbar_summary.py: the flexible and rigid runs have different output times")
+    crank_deg = [initial_deg + 6.0 * rpm * x for x in t]  # rpm * 360 / 60
+    series = {}
+    for p in POINTS:
+        for m in METHODS:
+            src = qsr if m == "qsr" else modal
+            series[(p, m)] = src[f"{p}/{m}/sxx"]
+    out = os.path.join(run_dir, "stress.csv")
+    with open(out + ".partial", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["t_s", "crank_deg"] + [f"{p}/{m}/sxx" for p in POINTS for m in METHODS])
+        for k in range(len(t)):
+            w.writerow([repr(t[k]), repr(crank_deg[k])] + [repr(series[(p, m)][k]) for p in POINTS for m in METHODS])
+    os.replace(out + ".partial", out)
+
+    # The last full crank cycle (the paper's steady state is reached after 4 cycles).
+    n = int(round(per_cycle))
+    last = slice(len(t) - n - 1, len(t))
+    lines = [f"Four-bar (paper Table 1), {rpm:g} rpm, 2 modes per link, 3 % damping: midspan normal stress",
+             f"at the outer fibre over the last crank cycle ({int(cycles) - 1} to {int(cycles)}), in MPa.",
+             "MAM and MDM from the flexible-link run, QSR from the same scene with rigid links.", "",
+             f"{'point':<14}{'method':<8}{'peak':>10}{'trough':>10}{'range':>10}{'max|x - MAM|/range':>22}"]
+    for p in POINTS:
+        mam = series[(p, "mam")][last]
+        rng = max(mam) - min(mam)
+        for m in METHODS:
+            s = series[(p, m)][last]
+            dev = max(abs(a - b) for a, b in zip(s, mam)) / rng
+            lines.append(f"{p:<14}{m.upper():<8}{max(s) / 1e6:>10.3f}{min(s) / 1e6:>10.3f}{(max(s) - min(s)) / 1e6:>10.3f}"
+                         f"{dev:>22.3e}")
+    lines += ["", "References (the converged linear-elastic modal limit and the geometrically exact nodal-beam",
+              "answer) and the trade study are not built yet: see the open issues and docs/multibody.md."]
+    text = "\n".join(lines) + "\n"
+    with open(os.path.join(run_dir, "summary.txt"), "w") as f:
+        f.write(text)
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return
+    fig, axes = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
+    angle = [a - crank_deg[last.start] for a in crank_deg[last]]
+    style = {"mam": ("MAM", "-"), "mdm": ("MDM", "--"), "qsr": ("QSR", ":")}
+    for ax, p in zip(axes, POINTS):
+        for m in METHODS:
+            ax.plot(angle, [x / 1e6 for x in series[(p, m)][last]], style[m][1], label=style[m][0])
+        ax.set_ylabel(f"{p} stress [MPa]")
+        ax.grid(True, alpha=0.3)
+    axes[0].legend()
+    axes[0].set_title(f"Four-bar at {rpm:g} rpm, steady crank cycle, 2 modes per link")
+    axes[1].set_xlabel("crank angle in the cycle [deg]")
+    fig.tight_layout()
+    fig.savefig(os.path.join(run_dir, "fourbar.png"), dpi=120)
+
+
+if __name__ == "__main__":
+    main()
