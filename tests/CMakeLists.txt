@@ -20,7 +20,8 @@ flexstress_test(sim_tests sim/fourbar_reference_test.cpp sim/multibody_rigid_tes
                 sim/multibody_extremes_test.cpp sim/multibody_joints_test.cpp
                 sim/inertia_invariants_test.cpp)
 add_dependencies(sim_tests flexstress-sim)
-flexstress_test(pipeline_tests pipeline/beam_exact_test.cpp pipeline/bad_input_test.cpp pipeline/fourbar_trajectory_test.cpp)
+flexstress_test(pipeline_tests pipeline/beam_exact_test.cpp pipeline/bad_input_test.cpp pipeline/fourbar_trajectory_test.cpp
+                pipeline/fourbar_methods_test.cpp)
 # The tools must exist before the CLI tests run.
 add_dependencies(pipeline_tests flexstress-fea flexstress-sim flexstress-recover flexstress-beam-exact)
 

@@ -1,0 +1,130 @@
+// The paper's four-bar at reduced size (5 crank cycles, every 2 crank degrees) through the tools:
+// MAM with 2 modes against the linear-elastic limit (MAM with all 8 modes of the 20-element links),
+// MDM with 2 modes further from it; and the stiffness limit of METHOD.md §6.6: as E grows, MAM
+// tends to QSR and MDM does not.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "common/stress_file.h"
+#include "tests/support/test_support.h"
+
+namespace flexstress {
+namespace {
+
+using testing::ReadText;
+using testing::RunTool;
+using testing::TempDir;
+using testing::WriteText;
+
+std::string Source(const std::string& rel) { return std::string(FLEXSTRESS_SOURCE_DIR) + "/" + rel; }
+
+std::string Replace(std::string s, const std::string& from, const std::string& to) {
+  const auto k = s.find(from);
+  if (k == std::string::npos) throw std::runtime_error("'" + from + "' not found");
+  return s.replace(k, from.size(), to);
+}
+
+class FourBarMethods : public ::testing::Test {
+ protected:
+  // Modes and influence of both links, with E scaled by `factor`; returns the --modes arguments.
+  std::string Links(const std::string& tag, double factor) {
+    std::string args;
+    influence_ = "";
+    for (const std::string link : {"coupler", "follower"}) {
+      std::string model = ReadText(Source("pipelines/fourbar/" + link + ".toml"));
+      model = Replace(model, "E_Pa = 71.0e9", "E_Pa = " + std::to_string(71.0e9 * factor));
+      const std::string base = dir_.path(link + "_" + tag);
+      WriteText(base + ".toml", model);
+      EXPECT_EQ(RunTool("flexstress-fea", "modes -q --model " + base + ".toml -o " + base + "_modes.h5").exit_code, 0);
+      EXPECT_EQ(RunTool("flexstress-fea", "influence -q --model " + base + ".toml --modes " + base + "_modes.h5 -o " + base +
+                                              "_inf.h5").exit_code, 0);
+      args += " --modes " + link + "=" + base + "_modes.h5";
+      influence_ += " --influence " + base + "_inf.h5";
+    }
+    return args;
+  }
+  // Simulates the pipeline scene for `cycles` crank cycles with `modes_used` per link, or rigid
+  // links, and recovers both midspans; returns the stress file.
+  StressData Run(const std::string& tag, const std::string& modes_args, int modes_used, bool rigid, int cycles = 5) {
+    std::string scene = ReadText(Source("pipelines/fourbar/scene.toml"));
+    scene = Replace(scene, "t_end_cycles = 6", "t_end_cycles = " + std::to_string(cycles));
+    scene = Replace(scene, "outputs_per_cycle = 360", "outputs_per_cycle = 180");
+    for (int k = 0; k < 2; ++k) scene = Replace(scene, "modes_used = 2", "modes_used = " + std::to_string(modes_used));
+    if (rigid) {
+      for (int k = 0; k < 2; ++k) scene = Replace(scene, "type = \"flexible\"", "type = \"rigid\"");
+    }
+    const std::string s = dir_.path("scene_" + tag + ".toml"), t = dir_.path("traj_" + tag + ".h5");
+    WriteText(s, scene);
+    const auto sim = RunTool("flexstress-sim", "-q --scene " + s + modes_args + " -o " + t);
+    EXPECT_EQ(sim.exit_code, 0) << sim.output;
+    const std::string out = dir_.path("stress_" + tag + ".h5");
+    const auto rec = RunTool("flexstress-recover", "-q --trajectory " + t + influence_ + " --points " +
+                                                       Source("pipelines/fourbar/points.toml") + " -o " + out);
+    EXPECT_EQ(rec.exit_code, 0) << rec.output;
+    return ReadStressFile(out);
+  }
+  TempDir dir_;
+  std::string influence_;
+};
+
+// Over the last crank cycle: max |x - ref| / (range of ref), for point p.
+double CycleError(const Eigen::MatrixXd& x, const Eigen::MatrixXd& ref, int p) {
+  const long n = 181, start = ref.rows() - n;
+  const Eigen::VectorXd r = ref.col(p).segment(start, n), s = x.col(p).segment(start, n);
+  return (s - r).cwiseAbs().maxCoeff() / (r.maxCoeff() - r.minCoeff());
+}
+
+int Method(const StressData& d, const std::string& m) {
+  for (size_t k = 0; k < d.methods.size(); ++k) {
+    if (d.methods[k] == m) return static_cast<int>(k);
+  }
+  throw std::runtime_error("no method " + m);
+}
+
+TEST_F(FourBarMethods, MamWithTwoModesMatchesTheLinearElasticLimit) {
+  const std::string modes = Links("base", 1.0);
+  const StressData ref = Run("m8", modes, 8, false), two = Run("m2", modes, 2, false);
+  const Eigen::MatrixXd& limit = ref.sxx_Pa[Method(ref, "mam")];
+  for (int p = 0; p < 2; ++p) {
+    const double mam = CycleError(two.sxx_Pa[Method(two, "mam")], limit, p);
+    const double mdm = CycleError(two.sxx_Pa[Method(two, "mdm")], limit, p);
+    // The limit itself: MDM with all 8 modes agrees with it to 3 % of the range (MDM converges slowly).
+    const double mdm8 = CycleError(ref.sxx_Pa[Method(ref, "mdm")], limit, p);
+    EXPECT_LT(mam, 0.01) << two.points[static_cast<size_t>(p)];
+    EXPECT_GT(mdm, 3 * mam) << two.points[static_cast<size_t>(p)];
+    EXPECT_LT(mdm8, 0.03) << two.points[static_cast<size_t>(p)];
+    std::printf("%s: error against 8-mode MAM over the steady cycle, of its range: MAM(2) %.2e, MDM(2) %.2e, MDM(8) %.2e\n",
+                two.points[static_cast<size_t>(p)].c_str(), mam, mdm, mdm8);
+  }
+}
+
+// Stiff links settle within a cycle (their transients decay like exp(-zeta omega t)), so 2 cycles
+// are enough here.
+TEST_F(FourBarMethods, StiffnessLimitMamTendsToQsrMdmDoesNot) {
+  const std::string base_modes = Links("base", 1.0);
+  const StressData qsr_data = Run("qsr", base_modes, 2, true, 2);
+  ASSERT_EQ(qsr_data.methods[0], "qsr");
+  const Eigen::MatrixXd& qsr = qsr_data.sxx_Pa[0];
+  double last_mam = 1e9;
+  for (const double factor : {1e2, 1e4, 1e6}) {
+    const std::string tag = "E" + std::to_string(static_cast<int>(std::log10(factor)));
+    const std::string modes = Links(tag, factor);
+    const StressData d = Run(tag, modes, 2, false, 2);
+    for (int p = 0; p < 2; ++p) {
+      const double mam = CycleError(d.sxx_Pa[Method(d, "mam")], qsr, p);
+      const double mdm = CycleError(d.sxx_Pa[Method(d, "mdm")], qsr, p);
+      std::printf("E x %.0e, %s: |MAM - QSR| %.2e, |MDM - QSR| %.2e of the QSR range\n", factor,
+                  d.points[static_cast<size_t>(p)].c_str(), mam, mdm);
+      EXPECT_GT(mdm, 1e-2);  // MDM keeps the truncation error of its 2 modes
+      if (p == 0) {
+        EXPECT_LT(mam, 0.5 * last_mam);  // MAM converges to QSR
+        last_mam = mam;
+      }
+      if (factor == 1e6) EXPECT_LT(mam, 1e-4);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace flexstress
