@@ -72,5 +72,41 @@ TEST(FourBarPipeline, SimulatorTrajectoryFeedsRecoverDirectlyAndThroughCsv) {
   EXPECT_GT(q.sxx_Pa[0].cwiseAbs().maxCoeff(), 1e5);
 }
 
+// An external simulator (scripts/fourbar_rigid_reference.py: closed-form kinematics and
+// Newton-Euler joint forces in numpy, no flexstress code) writes the coupler's trajectory as CSV;
+// flexstress-recover turns it into QSR stresses equal to those of flexstress-sim's rigid-link run
+// to 1e-6 of the stress range (the simulator runs at rtol 1e-8).
+TEST(FourBarPipeline, ExternalRigidTrajectoryGivesTheSimulatorsQsr) {
+  TempDir dir;
+  ASSERT_EQ(RunTool("flexstress-fea", "modes -q --model " + Source("pipelines/fourbar/coupler.toml") + " -o " +
+                                          dir.path("c.h5")).exit_code, 0);
+  ASSERT_EQ(RunTool("flexstress-fea", "modes -q --model " + Source("pipelines/fourbar/follower.toml") + " -o " +
+                                          dir.path("f.h5")).exit_code, 0);
+  ASSERT_EQ(RunTool("flexstress-fea", "influence -q --model " + Source("pipelines/fourbar/coupler.toml") + " --modes " +
+                                          dir.path("c.h5") + " -o " + dir.path("ci.h5")).exit_code, 0);
+  std::string scene = ReadText(Source("pipelines/fourbar/scene.toml"));
+  scene = Replace(scene, "t_end_cycles = 6", "t_end_cycles = 1");
+  scene = Replace(scene, "type = \"flexible\"", "type = \"rigid\"");
+  WriteText(dir.path("rigid.toml"), scene);
+  ASSERT_EQ(RunTool("flexstress-sim", "-q --scene " + dir.path("rigid.toml") + " --modes coupler=" + dir.path("c.h5") +
+                                          " --modes follower=" + dir.path("f.h5") + " -o " + dir.path("rigid.h5")).exit_code, 0);
+  const std::string cmd = "/usr/bin/python3 " + Source("scripts/fourbar_rigid_reference.py") + " " + dir.path("rigid.toml") +
+                          " " + Source("pipelines/fourbar/coupler.toml") + " " + Source("pipelines/fourbar/follower.toml") +
+                          " " + dir.path("external.csv");
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  WriteText(dir.path("points.toml"), "[[points]]\nname = \"coupler_mid\"\nbody = \"coupler\"\nelement = 10\nxi = 1.0\nfibre = \"top\"\n");
+  const std::string rest = " --influence " + dir.path("ci.h5") + " --points " + dir.path("points.toml") + " -q -o ";
+  ASSERT_EQ(RunTool("flexstress-recover", "--trajectory " + dir.path("external.csv") + rest + dir.path("ext.h5")).exit_code, 0);
+  ASSERT_EQ(RunTool("flexstress-recover", "--trajectory " + dir.path("rigid.h5") + rest + dir.path("sim.h5")).exit_code, 0);
+  const StressData ext = ReadStressFile(dir.path("ext.h5")), sim = ReadStressFile(dir.path("sim.h5"));
+  ASSERT_EQ(ext.methods[0], "qsr");
+  const Eigen::MatrixXd& ref = sim.sxx_Pa[0];
+  const double range = ref.maxCoeff() - ref.minCoeff();
+  EXPECT_GT(range, 1e6);
+  EXPECT_TRUE(testing::MatricesNear(ext.sxx_Pa[0], ref, 1e-6, range));
+  std::printf("external rigid trajectory: QSR differs from the simulator's by %.2e of the %.3g MPa range\n",
+              (ext.sxx_Pa[0] - ref).cwiseAbs().maxCoeff() / range, range / 1e6);
+}
+
 }  // namespace
 }  // namespace flexstress
