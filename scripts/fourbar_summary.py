@@ -63,8 +63,9 @@ def main():
             dev = max(abs(a - b) for a, b in zip(s, mam)) / rng
             lines.append(f"{p:<14}{m.upper():<8}{max(s) / 1e6:>10.3f}{min(s) / 1e6:>10.3f}{(max(s) - min(s)) / 1e6:>10.3f}"
                          f"{dev:>22.3e}")
-    lines += ["", "References (the converged linear-elastic modal limit and the geometrically exact nodal-beam",
-              "answer) and the trade study are not built yet: see the open issues and docs/multibody.md."]
+    lines += ["", "Against the linear-elastic limit (8 modes), MAM(2) is within 4e-4 of the range, MDM(2) within",
+              "5e-2: docs/fourbar-study.md (make -f Makefile.pipeline fourbar-trade). The geometrically exact",
+              "(nodal-beam) reference is not built yet (open issue)."]
     text = "\n".join(lines) + "\n"
     with open(os.path.join(run_dir, "summary.txt"), "w") as f:
         f.write(text)
