@@ -77,11 +77,15 @@ void FromModesFile(TomlTable& b, BodyModel& body, const std::string& path, bool 
                                "([modes] mass = \"lumped\" in its body model)");
     }
   }
-  body.planar_modes = body.phi.rows() == 0 || m == 0 ||
-                      (std::max({body.phi(Eigen::seq(2, Eigen::last, 3), Eigen::all).cwiseAbs().maxCoeff(),
-                                 body.psi(Eigen::seq(0, Eigen::last, 3), Eigen::all).cwiseAbs().maxCoeff(),
-                                 body.psi(Eigen::seq(1, Eigen::last, 3), Eigen::all).cwiseAbs().maxCoeff()}) <=
-                       1e-12 * std::max(1.0, body.phi.cwiseAbs().maxCoeff()));
+  // In-plane modes: no z translation, no rotation about x or y, up to the eigensolver's noise.
+  body.planar_modes = true;
+  if (m > 0 && body.phi.rows() > 0) {
+    const double scale_t = body.phi.cwiseAbs().maxCoeff(), scale_r = std::max(body.psi.cwiseAbs().maxCoeff(), scale_t);
+    const double out_t = body.phi(Eigen::seq(2, Eigen::last, 3), Eigen::all).cwiseAbs().maxCoeff();
+    const double out_r = std::max(body.psi(Eigen::seq(0, Eigen::last, 3), Eigen::all).cwiseAbs().maxCoeff(),
+                                  body.psi(Eigen::seq(1, Eigen::last, 3), Eigen::all).cwiseAbs().maxCoeff());
+    body.planar_modes = out_t <= 1e-9 * scale_t && out_r <= 1e-9 * scale_r;
+  }
 }
 
 void RigidFromProperties(TomlTable& b, BodyModel& body) {

@@ -126,5 +126,56 @@ TEST_F(FourBarMethods, StiffnessLimitMamTendsToQsrMdmDoesNot) {
   }
 }
 
+// METHOD.md §6.4 on the four-bar: the coupler as a 3D frame (same link, out-of-plane section and
+// 3-2-1 supports added; its first two modes are the in-plane ones), simulated, then recovered with
+// the general case set (12 rigid + 9 per mode + 3 per load node) and with the planar set
+// (4 + 2 per mode + 2 per load node) from the same model: the same MAM stress to 1e-9 of its range.
+TEST_F(FourBarMethods, GeneralAndPlanarCaseSetsAgreeOnThePlanarScene) {
+  std::string model = ReadText(Source("pipelines/fourbar/coupler.toml"));
+  model = Replace(model, "kind = \"planar_frame\"", "kind = \"spatial_frame\"");
+  model = Replace(model, "Iz_m4 = 8.673e-12", "Iz_m4 = 8.673e-12\nIy_m4 = 2.1854e-9   # b^3 h / 12\nJ_m4 = 3.47e-11");
+  model = Replace(model, "dofs = [\"ux\", \"uy\"]", "dofs = [\"ux\", \"uy\", \"uz\", \"rx\"]");
+  model = Replace(model, "dofs = [\"uy\"]", "dofs = [\"uy\", \"uz\"]");
+  std::string planar_set = model, general_set = Replace(model, "case_set = \"planar\"", "case_set = \"general\"");
+  const std::string c = dir_.path("coupler3d");
+  WriteText(c + "_planar.toml", planar_set);
+  WriteText(c + "_general.toml", general_set);
+  ASSERT_EQ(RunTool("flexstress-fea", "modes -q --model " + c + "_planar.toml -o " + c + "_modes.h5").exit_code, 0);
+  int n_cases[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    const std::string m = c + (k ? "_general" : "_planar");
+    const auto r = RunTool("flexstress-fea", "influence --model " + m + ".toml --modes " + c + "_modes.h5 -o " + m + "_inf.h5");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto at = r.output.find("', ");
+    n_cases[k] = std::stoi(r.output.substr(at + 3));
+  }
+  EXPECT_EQ(n_cases[0], 4 + 2 * 8 + 2 * 2);   // planar: 8 modes, load nodes 1 and 21
+  EXPECT_EQ(n_cases[1], 12 + 9 * 8 + 3 * 2);  // general
+  const std::string follower = ReadText(Source("pipelines/fourbar/follower.toml"));
+  WriteText(dir_.path("follower.toml"), follower);
+  ASSERT_EQ(RunTool("flexstress-fea", "modes -q --model " + dir_.path("follower.toml") + " -o " + dir_.path("f_modes.h5")).exit_code, 0);
+  std::string scene = ReadText(Source("pipelines/fourbar/scene.toml"));
+  scene = Replace(scene, "t_end_cycles = 6", "t_end_cycles = 1");
+  WriteText(dir_.path("scene3d.toml"), scene);
+  const auto sim = RunTool("flexstress-sim", "--scene " + dir_.path("scene3d.toml") + " --modes coupler=" + c +
+                                                 "_modes.h5 --modes follower=" + dir_.path("f_modes.h5") + " -o " + dir_.path("t3d.h5"));
+  ASSERT_EQ(sim.exit_code, 0) << sim.output;
+  EXPECT_NE(sim.output.find("planar formulation"), std::string::npos);  // the first two 3D modes are in-plane
+  WriteText(dir_.path("pts.toml"), "[[points]]\nname = \"coupler_mid\"\nbody = \"coupler\"\nelement = 10\nxi = 1.0\nfibre = \"top\"\n");
+  StressData d[2];
+  for (int k = 0; k < 2; ++k) {
+    const std::string m = c + (k ? "_general" : "_planar");
+    ASSERT_EQ(RunTool("flexstress-recover", "-q --trajectory " + dir_.path("t3d.h5") + " --influence " + m + "_inf.h5 --points " +
+                                                dir_.path("pts.toml") + " --methods mam -o " + m + "_s.h5").exit_code, 0);
+    d[k] = ReadStressFile(m + "_s.h5");
+  }
+  const Eigen::MatrixXd& p = d[0].sxx_Pa[0];
+  const double range = p.maxCoeff() - p.minCoeff();
+  EXPECT_GT(range, 1e6);
+  EXPECT_TRUE(testing::MatricesNear(d[1].sxx_Pa[0], p, 1e-9, range));
+  std::printf("general (%d cases) vs planar (%d cases) set: MAM differs by %.2e of the %.3g MPa range\n", n_cases[1],
+              n_cases[0], (d[1].sxx_Pa[0] - p).cwiseAbs().maxCoeff() / range, range / 1e6);
+}
+
 }  // namespace
 }  // namespace flexstress
