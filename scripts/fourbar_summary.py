@@ -3,12 +3,14 @@
 last (steady) crank cycle by MAM, MDM (flexible-link trajectory) and QSR (rigid-link trajectory).
 
 Usage: fourbar_summary.py RUN_DIR SCENE
-Reads RUN_DIR/stress_modal.csv and RUN_DIR/stress_qsr.csv (flexstress-recover) and the scene's
+Reads RUN_DIR/stress_modal.csv, RUN_DIR/stress_qsr.csv and RUN_DIR/stress_reference.csv (MAM with
+all 8 modes: the linear-elastic limit) from flexstress-recover, and the scene's
 driver (crank speed, initial angle) and time settings; writes RUN_DIR/stress.csv (all steps, with
 a crank_deg column counted from the start, not wrapped), RUN_DIR/summary.txt and RUN_DIR/fourbar.png.
 """
 import csv
 import os
+import subprocess
 import sys
 import tomllib
 
@@ -23,6 +25,17 @@ def read_csv(path):
     return {name: [r[k] for r in data] for k, name in enumerate(header)}
 
 
+def influence_summary(path):
+    """(case set, number of static cases) from an influence file's summary attributes, via h5dump."""
+    try:
+        out = subprocess.run(["h5dump", "-a", "/summary.case_set", "-a", "/summary.n_cases", path],
+                             capture_output=True, text=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return "?", "?"
+    values = [line.split(":", 1)[1].strip().strip('"') for line in out.splitlines() if "(0):" in line]
+    return (values + ["?", "?"])[:2]
+
+
 def main():
     run_dir, scene_path = sys.argv[1], sys.argv[2]
     with open(scene_path, "rb") as f:
@@ -31,6 +44,7 @@ def main():
     rpm, initial_deg = drv["speed_rpm"], drv.get("initial_deg", 0.0)
     cycles, per_cycle = scene["time"]["t_end_cycles"], scene["time"]["outputs_per_cycle"]
     modal, qsr = read_csv(os.path.join(run_dir, "stress_modal.csv")), read_csv(os.path.join(run_dir, "stress_qsr.csv"))
+    ref = read_csv(os.path.join(run_dir, "stress_reference.csv"))
     t = modal["t_s"]
     if len(qsr["t_s"]) != len(t) or max(abs(a - b) for a, b in zip(t, qsr["t_s"])) > 1e-12:
         sys.exit("fourbar_summary.py: the flexible and rigid runs have different output times")
@@ -40,12 +54,14 @@ def main():
         for m in METHODS:
             src = qsr if m == "qsr" else modal
             series[(p, m)] = src[f"{p}/{m}/sxx"]
+        series[(p, "limit")] = ref[f"{p}/mam/sxx"]
     out = os.path.join(run_dir, "stress.csv")
     with open(out + ".partial", "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["t_s", "crank_deg"] + [f"{p}/{m}/sxx" for p in POINTS for m in METHODS])
+        cols = METHODS + ["limit"]
+        w.writerow(["t_s", "crank_deg"] + [f"{p}/{m}/sxx" for p in POINTS for m in cols])
         for k in range(len(t)):
-            w.writerow([repr(t[k]), repr(crank_deg[k])] + [repr(series[(p, m)][k]) for p in POINTS for m in METHODS])
+            w.writerow([repr(t[k]), repr(crank_deg[k])] + [repr(series[(p, m)][k]) for p in POINTS for m in cols])
     os.replace(out + ".partial", out)
 
     # The last full crank cycle (the paper's steady state is reached after 4 cycles).
@@ -54,18 +70,22 @@ def main():
     lines = [f"Four-bar (paper Table 1), {rpm:g} rpm, 2 modes per link, 3 % damping: midspan normal stress",
              f"at the outer fibre over the last crank cycle ({int(cycles) - 1} to {int(cycles)}), in MPa.",
              "MAM and MDM from the flexible-link run, QSR from the same scene with rigid links.", "",
-             f"{'point':<14}{'method':<8}{'peak':>10}{'trough':>10}{'range':>10}{'max|x - MAM|/range':>22}"]
+             "LIMIT is MAM with all 8 modes per link, the linear-elastic limit (docs/fourbar-study.md).", "",
+             f"{'point':<14}{'method':<8}{'peak':>10}{'trough':>10}{'range':>10}{'max|x - LIMIT|/range':>22}"]
     for p in POINTS:
-        mam = series[(p, "mam")][last]
-        rng = max(mam) - min(mam)
-        for m in METHODS:
+        lim = series[(p, "limit")][last]
+        rng = max(lim) - min(lim)
+        for m in METHODS + ["limit"]:
             s = series[(p, m)][last]
-            dev = max(abs(a - b) for a, b in zip(s, mam)) / rng
+            dev = max(abs(a - b) for a, b in zip(s, lim)) / rng
             lines.append(f"{p:<14}{m.upper():<8}{max(s) / 1e6:>10.3f}{min(s) / 1e6:>10.3f}{(max(s) - min(s)) / 1e6:>10.3f}"
                          f"{dev:>22.3e}")
-    lines += ["", "Against the linear-elastic limit (8 modes), MAM(2) is within 4e-4 of the range, MDM(2) within",
-              "5e-2: docs/fourbar-study.md (make -f Makefile.pipeline fourbar-trade). The geometrically exact",
-              "(nodal-beam) reference is not built yet (open issue)."]
+    lines.append("")
+    for link in ("coupler", "follower"):
+        case_set, n = influence_summary(os.path.join(run_dir, link, "influence.h5"))
+        lines.append(f"{link}: influence case set '{case_set}', {n} static cases (one CHOLMOD factorisation).")
+    lines += ["", "Trade study and speed sweep: docs/fourbar-study.md (make -f Makefile.pipeline fourbar-trade).",
+              "The geometrically exact (nodal-beam) reference is not built yet (open issue)."]
     text = "\n".join(lines) + "\n"
     with open(os.path.join(run_dir, "summary.txt"), "w") as f:
         f.write(text)
@@ -77,9 +97,10 @@ def main():
         return
     fig, axes = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
     angle = [a - crank_deg[last.start] for a in crank_deg[last]]
-    style = {"mam": ("MAM", "-"), "mdm": ("MDM", "--"), "qsr": ("QSR", ":")}
+    style = {"limit": ("linear-elastic limit (8 modes)", "k-"), "mam": ("MAM", "-"), "mdm": ("MDM", "--"),
+             "qsr": ("QSR", ":")}
     for ax, p in zip(axes, POINTS):
-        for m in METHODS:
+        for m in ["limit"] + METHODS:
             ax.plot(angle, [x / 1e6 for x in series[(p, m)][last]], style[m][1], label=style[m][0])
         ax.set_ylabel(f"{p} stress [MPa]")
         ax.grid(True, alpha=0.3)
