@@ -328,7 +328,11 @@ void MultibodySystem::InitialConditions(double t, Eigen::VectorXd& y, Eigen::Vec
   const ConstraintEval all = Constraints(States(qv), t, false);
   if (all.C.rows() > 0) {
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(all.C.transpose());
-    qr.setThreshold(1e-10);
+    // Relative to the largest pivot. Mode shapes from a 3D eigensolve carry round-off of ~1e-12 of
+    // their largest entry in components that are zero in exact arithmetic (measured: y rotations
+    // of 1e-10 against z rotations of 180); at 1e-10 that noise made a redundant row look
+    // independent and the equations singular.
+    qr.setThreshold(1e-8);
     const long rank = qr.rank();
     active_.clear();
     for (long k = 0; k < rank; ++k) active_.push_back(qr.colsPermutation().indices()[k]);

@@ -136,7 +136,10 @@ TEST_F(FourBarMethods, GeneralAndPlanarCaseSetsAgreeOnThePlanarScene) {
   model = Replace(model, "Iz_m4 = 8.673e-12", "Iz_m4 = 8.673e-12\nIy_m4 = 2.1854e-9   # b^3 h / 12\nJ_m4 = 3.47e-11");
   model = Replace(model, "dofs = [\"ux\", \"uy\"]", "dofs = [\"ux\", \"uy\", \"uz\", \"rx\"]");
   model = Replace(model, "dofs = [\"uy\"]", "dofs = [\"uy\", \"uz\"]");
-  std::string planar_set = model, general_set = Replace(model, "case_set = \"planar\"", "case_set = \"general\"");
+  // A spatial revolute joint also transmits moments about the axes normal to its pin, so the
+  // general set gets moment cases at the joint nodes.
+  std::string planar_set = model,
+              general_set = Replace(model, "case_set = \"planar\"", "case_set = \"general\"\nmoments = true");
   const std::string c = dir_.path("coupler3d");
   WriteText(c + "_planar.toml", planar_set);
   WriteText(c + "_general.toml", general_set);
@@ -150,7 +153,7 @@ TEST_F(FourBarMethods, GeneralAndPlanarCaseSetsAgreeOnThePlanarScene) {
     n_cases[k] = std::stoi(r.output.substr(at + 3));
   }
   EXPECT_EQ(n_cases[0], 4 + 2 * 8 + 2 * 2);   // planar: 8 modes, load nodes 1 and 21
-  EXPECT_EQ(n_cases[1], 12 + 9 * 8 + 3 * 2);  // general
+  EXPECT_EQ(n_cases[1], 12 + 9 * 8 + 6 * 2);  // general, with moments
   const std::string follower = ReadText(Source("pipelines/fourbar/follower.toml"));
   WriteText(dir_.path("follower.toml"), follower);
   ASSERT_EQ(RunTool("flexstress-fea", "modes -q --model " + dir_.path("follower.toml") + " -o " + dir_.path("f_modes.h5")).exit_code, 0);
@@ -175,6 +178,19 @@ TEST_F(FourBarMethods, GeneralAndPlanarCaseSetsAgreeOnThePlanarScene) {
   EXPECT_TRUE(testing::MatricesNear(d[1].sxx_Pa[0], p, 1e-9, range));
   std::printf("general (%d cases) vs planar (%d cases) set: MAM differs by %.2e of the %.3g MPa range\n", n_cases[1],
               n_cases[0], (d[1].sxx_Pa[0] - p).cwiseAbs().maxCoeff() / range, range / 1e6);
+  // The same 3D link through the spatial formulation (out-of-plane terms now computed, and
+  // round-off in the 3D mode shapes) with the general set: equal to the integration tolerance.
+  const auto sim3 = RunTool("flexstress-sim", "-q --formulation spatial --scene " + dir_.path("scene3d.toml") +
+                                                  " --modes coupler=" + c + "_modes.h5 --modes follower=" +
+                                                  dir_.path("f_modes.h5") + " -o " + dir_.path("t3s.h5"));
+  ASSERT_EQ(sim3.exit_code, 0) << sim3.output;
+  ASSERT_EQ(RunTool("flexstress-recover", "-q --trajectory " + dir_.path("t3s.h5") + " --influence " + c +
+                                              "_general_inf.h5 --points " + dir_.path("pts.toml") + " --methods mam -o " +
+                                              dir_.path("s3s.h5")).exit_code, 0);
+  const StressData spatial = ReadStressFile(dir_.path("s3s.h5"));
+  EXPECT_TRUE(testing::MatricesNear(spatial.sxx_Pa[0], p, 1e-5, range));
+  std::printf("spatial formulation, general set vs planar formulation, planar set: %.2e of the range\n",
+              (spatial.sxx_Pa[0] - p).cwiseAbs().maxCoeff() / range);
 }
 
 }  // namespace
