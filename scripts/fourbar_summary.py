@@ -3,8 +3,9 @@
 last (steady) crank cycle by MAM, MDM (flexible-link trajectory) and QSR (rigid-link trajectory).
 
 Usage: fourbar_summary.py RUN_DIR SCENE
-Reads RUN_DIR/stress_modal.csv, RUN_DIR/stress_qsr.csv and RUN_DIR/stress_reference.csv (MAM with
-all 8 modes: the linear-elastic limit) from flexstress-recover, and the scene's
+Reads RUN_DIR/stress_modal.csv, RUN_DIR/stress_qsr.csv, RUN_DIR/stress_reference.csv (MAM with
+all 8 modes: the linear-elastic limit) and RUN_DIR/stress_nogravity.csv from flexstress-recover,
+and the scene's
 driver (crank speed, initial angle) and time settings; writes RUN_DIR/stress.csv (all steps, with
 a crank_deg column counted from the start, not wrapped), RUN_DIR/summary.txt and RUN_DIR/fourbar.png.
 """
@@ -80,6 +81,12 @@ def main():
             dev = max(abs(a - b) for a, b in zip(s, lim)) / rng
             lines.append(f"{p:<14}{m.upper():<8}{max(s) / 1e6:>10.3f}{min(s) / 1e6:>10.3f}{(max(s) - min(s)) / 1e6:>10.3f}"
                          f"{dev:>22.3e}")
+    nog = read_csv(os.path.join(run_dir, "stress_nogravity.csv"))
+    lines += ["", "Without gravity (same scene, gravity_m_s2 = 0), MAM and MDM:"]
+    for p in POINTS:
+        for m in ("mam", "mdm"):
+            x = nog[f"{p}/{m}/sxx"][last]
+            lines.append(f"{p:<14}{m.upper():<8}{max(x) / 1e6:>10.3f}{min(x) / 1e6:>10.3f}{(max(x) - min(x)) / 1e6:>10.3f}")
     lines.append("")
     for link in ("coupler", "follower"):
         case_set, n = influence_summary(os.path.join(run_dir, link, "influence.h5"))
