@@ -37,6 +37,7 @@ void WriteInfluenceFile(const std::string& path, const InfluenceData& d, const P
     w.Ints("/element_ids", d.element_ids);
     w.Matrix("/section", d.section, "");
     w.Attr("/section", "columns", "E_Pa, A_m2, Iy_m4, Iz_m4, y_extreme_m, z_extreme_m");
+    if (d.element_length_m.size()) w.Vector("/element_length_m", d.element_length_m, "m");
     w.Matrix("/case_resultants", d.case_resultants, "N or N m per unit case coefficient");
     w.Attr("/case_resultants", "rows", "((element*2 + end)*6 + component), components N, Vy, Vz, T, My, Mz");
     w.Matrix("/modal_resultants", d.modal_resultants, "N or N m per unit modal coordinate");
@@ -76,6 +77,7 @@ InfluenceData ReadInfluenceFile(const std::string& path) {
   d.element_ids = r.Ints("/element_ids");
   const long n_el = static_cast<long>(d.element_ids.size());
   d.section = r.Matrix("/section", n_el, kNumSectionColumns);
+  if (r.Exists("/element_length_m")) d.element_length_m = r.Vector("/element_length_m", n_el);
   d.omega_rad_s = r.Vector("/omega_rad_s");
   d.case_resultants = r.Matrix("/case_resultants", n_el * 2 * kNumResultants, n_cases);
   d.modal_resultants = r.Matrix("/modal_resultants", n_el * 2 * kNumResultants, d.omega_rad_s.size());

@@ -34,6 +34,7 @@ struct InfluenceData {
   std::vector<LoadCase> cases;
   std::vector<std::int64_t> element_ids;  ///< (n_el)
   Eigen::MatrixXd section;                ///< (n_el x 6), see SectionColumn
+  Eigen::VectorXd element_length_m;       ///< (n_el); empty in files written before it existed
   Eigen::MatrixXd case_resultants;        ///< (n_el*2*6 x n_cases), row ((e*2 + end)*6 + comp)
   Eigen::MatrixXd modal_resultants;       ///< (n_el*2*6 x m): resultants of each mode shape
   Eigen::VectorXd omega_rad_s;            ///< (m)

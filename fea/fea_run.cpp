@@ -132,7 +132,9 @@ InfluenceSummary RunInfluence(const InfluenceOptions& options) {
   d.cases = cases;
   for (const auto& e : model.elements) d.element_ids.push_back(e.id);
   d.section.resize(static_cast<long>(model.elements.size()), kNumSectionColumns);
+  d.element_length_m.resize(d.section.rows());
   for (long e = 0; e < d.section.rows(); ++e) {
+    d.element_length_m[e] = model.ElementLength(static_cast<int>(e));
     const Section& s = model.section;
     d.section.row(e) << model.material.E_Pa, s.A_m2, s.Iy_m4, s.Iz_m4, s.y_extreme_m, s.z_extreme_m;
   }

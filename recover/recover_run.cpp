@@ -119,6 +119,25 @@ RecoverSummary RunRecover(const RecoverOptions& options) {
                   std::to_string(body.n_modes()) + " modes, " +
                   (inf.supports_are_real ? "support reaction ratio " : "equilibrium residual ") +
                   Fmt(s.equilibrium_residual) + (inf.supports_are_real ? " (real ground supports)" : ""));
+    {
+      const AxialIndicator ax = AxialForceIndicator(inf, body, traj.time_s);
+      summary.axial.emplace_back(body_name, ax);
+      if (!ax.available) {
+        progress.Line("body '" + body_name + "': no element lengths in " + it->second.second +
+                      " (an older file): axial-force indicator skipped");
+      } else if (ax.ratio > 0.01) {
+        // Printed even with -q: it says the linear model may be off, not how the run went.
+        std::fprintf(stderr, "flexstress-recover: warning: body '%s': the axial force reaches %.3g %% of its Euler load "
+                     "(%s %.4g N at t = %.6g s; pi^2 E I / L^2 = %.4g N as a pinned-pinned column of length %.4g m). "
+                     "A linear floating-frame model leaves out the change of bending stiffness this causes "
+                     "(%s); a geometrically nonlinear model shows how much it matters.\n",
+                     body_name.c_str(), 100 * ax.ratio, ax.force_N < 0 ? "compression" : "tension",
+                     std::abs(ax.force_N), ax.time_s, ax.euler_load_N, inf.element_length_m.sum(),
+                     ax.force_N < 0 ? "softer in compression" : "stiffer in tension");
+      } else {
+        progress.Line("body '" + body_name + "': axial force at most " + Fmt(100 * ax.ratio) + " % of its Euler load");
+      }
+    }
   }
   summary.n_points = static_cast<int>(n_p);
   summary.n_steps = n_t;
@@ -128,6 +147,18 @@ RecoverSummary RunRecover(const RecoverOptions& options) {
   Provenance p{"flexstress-recover", options.Describe(),
                {{"n_points", std::to_string(n_p)}, {"n_steps", std::to_string(n_t)}, {"seconds", Fmt(summary.seconds)}}};
   for (const auto& r : summary.residuals) p.summary.emplace_back("equilibrium_residual." + r.body, Fmt(r.equilibrium_residual));
+  auto precise = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    return std::string(buf);
+  };
+  for (const auto& [b, ax] : summary.axial) {
+    if (!ax.available) continue;
+    p.summary.emplace_back("axial_force_ratio." + b, precise(ax.ratio));
+    p.summary.emplace_back("axial_force_ratio_time_s." + b, precise(ax.time_s));
+    p.summary.emplace_back("axial_force_N." + b, precise(ax.force_N));
+    p.summary.emplace_back("euler_load_N." + b, precise(ax.euler_load_N));
+  }
   WriteStressFile(options.output_path, out, p);
   if (!options.csv_path.empty()) WriteStressCsv(options.csv_path, out);
   std::string methods;

@@ -2,7 +2,10 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "recover/superposition.h"
 
 namespace flexstress::recover {
 
@@ -29,6 +32,7 @@ struct RecoverSummary {
   long n_steps = 0;
   std::vector<std::string> methods;  ///< as written (a rigid trajectory's MAM is labelled qsr)
   std::vector<BodyResidual> residuals;
+  std::vector<std::pair<std::string, AxialIndicator>> axial;  ///< per body with points
   double seconds = 0;
 };
 

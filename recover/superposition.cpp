@@ -2,6 +2,7 @@
 #include "recover/superposition.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "common/error.h"
@@ -138,6 +139,32 @@ BodyStress Superpose(const InfluenceData& inf, const BodyTrajectory& body, const
   const double reaction = R.size() > 0 ? R.cwiseAbs().maxCoeff() : 0.0;
   out.equilibrium_residual = applied > 0 ? reaction / applied : 0.0;
   return out;
+}
+
+AxialIndicator AxialForceIndicator(const InfluenceData& inf, const BodyTrajectory& body, const Eigen::VectorXd& time_s) {
+  AxialIndicator a;
+  if (inf.element_length_m.size() != inf.n_elements() || inf.n_elements() == 0) return a;
+  const int n_el = inf.n_elements();
+  // One row per element: N at its first end (constant along an element under nodal loads, up to
+  // the distributed inertia, which the next element's first end picks up).
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(n_el, inf.case_resultants.rows());
+  for (int e = 0; e < n_el; ++e) G(e, (e * 2) * kNumResultants + kN) = 1.0;
+  const Eigen::MatrixXd N = Superpose(inf, body, G).mam_Pa;  // in N here: the weights pick N itself
+  const double L = inf.element_length_m.sum();
+  const bool planar = inf.case_set != "general";
+  double EI = std::numeric_limits<double>::infinity();
+  for (int e = 0; e < n_el; ++e) {
+    const double I = planar ? inf.section(e, kIz) : std::min(inf.section(e, kIy), inf.section(e, kIz));
+    EI = std::min(EI, inf.section(e, kE) * I);
+  }
+  a.available = true;
+  a.euler_load_N = M_PI * M_PI * EI / (L * L);
+  Eigen::Index t = 0, e = 0;
+  N.cwiseAbs().maxCoeff(&t, &e);
+  a.force_N = N(t, e);
+  a.ratio = std::abs(a.force_N) / a.euler_load_N;
+  a.time_s = time_s[t];
+  return a;
 }
 
 }  // namespace flexstress::recover

@@ -33,4 +33,18 @@ void CheckCompatible(const BodyTrajectory& body, const std::string& trajectory_f
 /// MAM and MDM stresses at the points with weights `G` (from PointWeights).
 BodyStress Superpose(const InfluenceData& inf, const BodyTrajectory& body, const Eigen::MatrixXd& G);
 
+/// How close the body's axial force comes to its Euler load (a linear floating-frame model leaves
+/// out the bending-stiffness change the axial force causes).
+struct AxialIndicator {
+  bool available = false;   ///< false when the influence file has no element lengths
+  double ratio = 0;         ///< max over time and elements of |N| / P_E
+  double time_s = 0;
+  double force_N = 0;       ///< signed axial force there (< 0: compression)
+  double euler_load_N = 0;  ///< pi^2 E I / L^2, L = sum of the element lengths, I the in-plane (or smaller) moment
+};
+
+/// Axial force of every element by MAM, against the Euler load of the body as a pinned-pinned
+/// column (the model of a two-pin link).
+AxialIndicator AxialForceIndicator(const InfluenceData& inf, const BodyTrajectory& body, const Eigen::VectorXd& time_s);
+
 }  // namespace flexstress::recover

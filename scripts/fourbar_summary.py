@@ -26,15 +26,16 @@ def read_csv(path):
     return {name: [r[k] for r in data] for k, name in enumerate(header)}
 
 
-def influence_summary(path):
-    """(case set, number of static cases) from an influence file's summary attributes, via h5dump."""
-    try:
-        out = subprocess.run(["h5dump", "-a", "/summary.case_set", "-a", "/summary.n_cases", path],
-                             capture_output=True, text=True, check=True).stdout
-    except (OSError, subprocess.CalledProcessError):
-        return "?", "?"
-    values = [line.split(":", 1)[1].strip().strip('"') for line in out.splitlines() if "(0):" in line]
-    return (values + ["?", "?"])[:2]
+def attributes(path, names):
+    """Root attributes of an HDF5 file as strings, via h5dump ("?" where missing)."""
+    values = []
+    for name in names:
+        try:
+            out = subprocess.run(["h5dump", "-a", "/" + name, path], capture_output=True, text=True, check=True).stdout
+            values.append([line.split(":", 1)[1].strip().strip('"') for line in out.splitlines() if "(0):" in line][0])
+        except (OSError, IndexError, subprocess.CalledProcessError):
+            values.append("?")
+    return values
 
 
 def main():
@@ -89,8 +90,19 @@ def main():
             lines.append(f"{p:<14}{m.upper():<8}{max(x) / 1e6:>10.3f}{min(x) / 1e6:>10.3f}{(max(x) - min(x)) / 1e6:>10.3f}")
     lines.append("")
     for link in ("coupler", "follower"):
-        case_set, n = influence_summary(os.path.join(run_dir, link, "influence.h5"))
+        case_set, n = attributes(os.path.join(run_dir, link, "influence.h5"), ["summary.case_set", "summary.n_cases"])
         lines.append(f"{link}: influence case set '{case_set}', {n} static cases (one CHOLMOD factorisation).")
+    lines.append("")
+    for link in ("coupler", "follower"):
+        ratio, t_s, force, euler = attributes(os.path.join(run_dir, "stress_modal.h5"),
+                                              [f"summary.axial_force_ratio.{link}", f"summary.axial_force_ratio_time_s.{link}",
+                                               f"summary.axial_force_N.{link}", f"summary.euler_load_N.{link}"])
+        try:
+            lines.append(f"{link}: axial force up to {100 * float(ratio):.1f} % of its Euler load {float(euler):.1f} N "
+                         f"({'compression' if float(force) < 0 else 'tension'} {abs(float(force)):.1f} N at t = {float(t_s):.4f} s):"
+                         " the linear model leaves its stiffening/softening out.")
+        except ValueError:
+            lines.append(f"{link}: axial-force indicator not available")
     lines += ["", "Trade study and speed sweep: docs/fourbar-study.md (make -f Makefile.pipeline fourbar-trade).",
               "The geometrically exact (nodal-beam) reference is not built yet (open issue)."]
     text = "\n".join(lines) + "\n"

@@ -15,7 +15,8 @@ endfunction()
 
 flexstress_test(common_tests common/toml_table_test.cpp common/files_test.cpp)
 flexstress_test(fea_tests fea/beam_frequencies_test.cpp fea/static_test.cpp)
-flexstress_test(recover_tests recover/identities_test.cpp)
+flexstress_test(recover_tests recover/identities_test.cpp recover/axial_indicator_test.cpp)
+add_dependencies(recover_tests flexstress-fea flexstress-sim flexstress-recover)
 flexstress_test(sim_tests sim/fourbar_reference_test.cpp sim/multibody_rigid_test.cpp sim/multibody_flexible_test.cpp
                 sim/multibody_extremes_test.cpp sim/multibody_joints_test.cpp
                 sim/inertia_invariants_test.cpp)
