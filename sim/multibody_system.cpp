@@ -123,17 +123,36 @@ void MultibodySystem::Jacobian(double t, double cj, const Eigen::Ref<const Eigen
   J.setZero();
   Eigen::VectorXd r0(N), r1(N), yy = y;
   Residual(t, y, yp, r0);
-  // Positions and velocities enter nonlinearly: forward differences, step scaled to the value.
-  for (int j = 0; j < nq_ + nv_; ++j) {
+  // Positions enter nonlinearly everywhere: forward differences of the whole residual, step
+  // scaled to the value.
+  for (int j = 0; j < nq_; ++j) {
     const double h = 1.5e-8 * std::max(std::abs(y[j]), 1.0);
     yy[j] = y[j] + h;
     Residual(t, yy, yp, r1);
     J.col(j) = (r1 - r0) / (yy[j] - y[j]);
     yy[j] = y[j];
   }
-  // Multipliers and derivatives enter linearly: exact columns.
   const std::vector<BodyState> s = States(y);
   const ConstraintEval c = Active(Constraints(s, t, false));
+  // Velocities: the kinematic rows (-T_q) and the velocity constraints (C) are linear in v, exact;
+  // only the body's own forces (quadratic velocity, damping) need differences, body by body.
+  for (size_t b = 0; b < bodies_.size(); ++b) {
+    const FloatingBody& body = bodies_[b];
+    const auto qb = y.segment(q_off_[b], body.nq());
+    const Eigen::VectorXd vb = y.segment(nq_ + v_off_[b], body.nv());
+    const Eigen::VectorXd f0 = body.Forces(s[b], model_.gravity_m_s2);
+    for (int k = 0; k < body.nv(); ++k) {
+      const int col = nq_ + v_off_[b] + k;
+      J.block(q_off_[b], col, body.nq(), 1) = -body.PositionRate(qb, Eigen::VectorXd::Unit(body.nv(), k));
+      Eigen::VectorXd v1 = vb;
+      const double h = 1.5e-8 * std::max(std::abs(vb[k]), 1.0);
+      v1[k] += h;
+      const Eigen::VectorXd f1 = body.Forces(body.Evaluate(qb, v1), model_.gravity_m_s2);
+      J.block(nq_ + v_off_[b], col, body.nv(), 1) = -(f1 - f0) / (v1[k] - vb[k]);
+      J.block(nq_ + nv_, col, nc, 1) = c.C.col(v_off_[b] + k);
+    }
+  }
+  // Multipliers and derivatives enter linearly: exact columns.
   J.block(nq_, nq_ + nv_, nv_, nc) = c.C.transpose();
   for (int k = 0; k < nc; ++k) {
     const Eigen::VectorXd w = c.C.row(k).transpose();

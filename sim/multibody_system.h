@@ -75,7 +75,8 @@ class MultibodySystem {
 
   void Residual(double t, const Eigen::Ref<const Eigen::VectorXd>& y, const Eigen::Ref<const Eigen::VectorXd>& yp,
                 Eigen::Ref<Eigen::VectorXd> r) const;
-  /// dF/dy + cj dF/dy': exact in y' and in the multipliers, forward differences in q and v.
+  /// dF/dy + cj dF/dy': exact in y', the multipliers and the linear velocity terms; forward
+  /// differences in q (whole residual) and in each body's own velocity-dependent forces.
   void Jacobian(double t, double cj, const Eigen::Ref<const Eigen::VectorXd>& y,
                 const Eigen::Ref<const Eigen::VectorXd>& yp, Eigen::Ref<Eigen::MatrixXd> J) const;
   std::vector<bool> DifferentialMask() const;
