@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "common/format.h"
 #include "common/atomic_output.h"
 #include "common/error.h"
 #include "common/influence_file.h"
@@ -23,11 +24,7 @@ double Seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-std::string Fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string Fmt(double v) { return FormatNumber(v); }
 
 }  // namespace
 

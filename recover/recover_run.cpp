@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "common/format.h"
 #include "common/atomic_output.h"
 #include "common/error.h"
 #include "common/influence_file.h"
@@ -18,11 +19,7 @@
 namespace flexstress::recover {
 namespace {
 
-std::string Fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+std::string Fmt(double v) { return FormatNumber(v, "%.4g"); }
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -147,11 +144,7 @@ RecoverSummary RunRecover(const RecoverOptions& options) {
   Provenance p{"flexstress-recover", options.Describe(),
                {{"n_points", std::to_string(n_p)}, {"n_steps", std::to_string(n_t)}, {"seconds", Fmt(summary.seconds)}}};
   for (const auto& r : summary.residuals) p.summary.emplace_back("equilibrium_residual." + r.body, Fmt(r.equilibrium_residual));
-  auto precise = [](double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return std::string(buf);
-  };
+  auto precise = [](double v) { return FormatNumber(v, "%.10g"); };
   for (const auto& [b, ax] : summary.axial) {
     if (!ax.available) continue;
     p.summary.emplace_back("axial_force_ratio." + b, precise(ax.ratio));

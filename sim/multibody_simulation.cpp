@@ -6,16 +6,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/format.h"
 #include "common/error.h"
 
 namespace flexstress::sim {
 namespace {
 
-std::string Fmt(double v, const char* f = "%.6g") {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+std::string Fmt(double v, const char* f = "%.6g") { return FormatNumber(v, f); }
 
 // Where each body's attachments come from: (joint, side) pairs and loads.
 struct AttachmentSource {

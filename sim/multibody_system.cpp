@@ -7,15 +7,12 @@
 
 #include <Eigen/Dense>
 
+#include "common/format.h"
 #include "common/error.h"
 
 namespace flexstress::sim {
 namespace {
-std::string Sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
+std::string Sci(double v) { return FormatNumber(v, "%.3g"); }
 }  // namespace
 
 MultibodySystem::MultibodySystem(const MultibodyModel& model, Formulation f)

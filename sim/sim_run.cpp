@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/format.h"
 #include "common/atomic_output.h"
 #include "common/error.h"
 #include "common/progress.h"
@@ -15,11 +16,7 @@
 
 namespace flexstress::sim {
 namespace {
-std::string Fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string Fmt(double v) { return FormatNumber(v); }
 
 void DescribeMultibody(const Scene& scene, const Progress& progress) {
   const MultibodyModel& m = scene.multibody;

@@ -2,7 +2,7 @@
 add_library(flexstress_test_support STATIC support/test_support.cpp support/fourbar_reference.cpp
             sim/multibody_fixtures.cpp)
 target_include_directories(flexstress_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(flexstress_test_support PUBLIC GTest::gtest Eigen3::Eigen flexstress::sim)
+target_link_libraries(flexstress_test_support PUBLIC GTest::gtest Eigen3::Eigen flexstress::sim flexstress::fea)
 target_compile_definitions(flexstress_test_support PUBLIC FLEXSTRESS_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                            FLEXSTRESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

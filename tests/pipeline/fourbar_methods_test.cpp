@@ -17,14 +17,6 @@ using testing::RunTool;
 using testing::TempDir;
 using testing::WriteText;
 
-std::string Source(const std::string& rel) { return std::string(FLEXSTRESS_SOURCE_DIR) + "/" + rel; }
-
-std::string Replace(std::string s, const std::string& from, const std::string& to) {
-  const auto k = s.find(from);
-  if (k == std::string::npos) throw std::runtime_error("'" + from + "' not found");
-  return s.replace(k, from.size(), to);
-}
-
 class FourBarMethods : public ::testing::Test {
  protected:
   // Modes and influence of both links, with E scaled by `factor`; returns the --modes arguments.
@@ -32,8 +24,8 @@ class FourBarMethods : public ::testing::Test {
     std::string args;
     influence_ = "";
     for (const std::string link : {"coupler", "follower"}) {
-      std::string model = ReadText(Source("pipelines/fourbar/" + link + ".toml"));
-      model = Replace(model, "E_Pa = 71.0e9", "E_Pa = " + std::to_string(71.0e9 * factor));
+      std::string model = ReadText(testing::SourcePath("pipelines/fourbar/" + link + ".toml"));
+      model = testing::ReplaceFirst(model, "E_Pa = 71.0e9", "E_Pa = " + std::to_string(71.0e9 * factor));
       const std::string base = dir_.path(link + "_" + tag);
       WriteText(base + ".toml", model);
       EXPECT_EQ(RunTool("flexstress-fea", "modes -q --model " + base + ".toml -o " + base + "_modes.h5").exit_code, 0);
@@ -47,12 +39,12 @@ class FourBarMethods : public ::testing::Test {
   // Simulates the pipeline scene for `cycles` crank cycles with `modes_used` per link, or rigid
   // links, and recovers both midspans; returns the stress file.
   StressData Run(const std::string& tag, const std::string& modes_args, int modes_used, bool rigid, int cycles = 5) {
-    std::string scene = ReadText(Source("pipelines/fourbar/scene.toml"));
-    scene = Replace(scene, "t_end_cycles = 6", "t_end_cycles = " + std::to_string(cycles));
-    scene = Replace(scene, "outputs_per_cycle = 360", "outputs_per_cycle = 180");
-    for (int k = 0; k < 2; ++k) scene = Replace(scene, "modes_used = 2", "modes_used = " + std::to_string(modes_used));
+    std::string scene = ReadText(testing::SourcePath("pipelines/fourbar/scene.toml"));
+    scene = testing::ReplaceFirst(scene, "t_end_cycles = 6", "t_end_cycles = " + std::to_string(cycles));
+    scene = testing::ReplaceFirst(scene, "outputs_per_cycle = 360", "outputs_per_cycle = 180");
+    for (int k = 0; k < 2; ++k) scene = testing::ReplaceFirst(scene, "modes_used = 2", "modes_used = " + std::to_string(modes_used));
     if (rigid) {
-      for (int k = 0; k < 2; ++k) scene = Replace(scene, "type = \"flexible\"", "type = \"rigid\"");
+      for (int k = 0; k < 2; ++k) scene = testing::ReplaceFirst(scene, "type = \"flexible\"", "type = \"rigid\"");
     }
     const std::string s = dir_.path("scene_" + tag + ".toml"), t = dir_.path("traj_" + tag + ".h5");
     WriteText(s, scene);
@@ -60,7 +52,7 @@ class FourBarMethods : public ::testing::Test {
     EXPECT_EQ(sim.exit_code, 0) << sim.output;
     const std::string out = dir_.path("stress_" + tag + ".h5");
     const auto rec = RunTool("flexstress-recover", "-q --trajectory " + t + influence_ + " --points " +
-                                                       Source("pipelines/fourbar/points.toml") + " -o " + out);
+                                                       testing::SourcePath("pipelines/fourbar/points.toml") + " -o " + out);
     EXPECT_EQ(rec.exit_code, 0) << rec.output;
     return ReadStressFile(out);
   }
@@ -131,15 +123,15 @@ TEST_F(FourBarMethods, StiffnessLimitMamTendsToQsrMdmDoesNot) {
 // the general case set (12 rigid + 9 per mode + 3 per load node) and with the planar set
 // (4 + 2 per mode + 2 per load node) from the same model: the same MAM stress to 1e-9 of its range.
 TEST_F(FourBarMethods, GeneralAndPlanarCaseSetsAgreeOnThePlanarScene) {
-  std::string model = ReadText(Source("pipelines/fourbar/coupler.toml"));
-  model = Replace(model, "kind = \"planar_frame\"", "kind = \"spatial_frame\"");
-  model = Replace(model, "Iz_m4 = 8.673e-12", "Iz_m4 = 8.673e-12\nIy_m4 = 2.1854e-9   # b^3 h / 12\nJ_m4 = 3.47e-11");
-  model = Replace(model, "dofs = [\"ux\", \"uy\"]", "dofs = [\"ux\", \"uy\", \"uz\", \"rx\"]");
-  model = Replace(model, "dofs = [\"uy\"]", "dofs = [\"uy\", \"uz\"]");
+  std::string model = ReadText(testing::SourcePath("pipelines/fourbar/coupler.toml"));
+  model = testing::ReplaceFirst(model, "kind = \"planar_frame\"", "kind = \"spatial_frame\"");
+  model = testing::ReplaceFirst(model, "Iz_m4 = 8.673e-12", "Iz_m4 = 8.673e-12\nIy_m4 = 2.1854e-9   # b^3 h / 12\nJ_m4 = 3.47e-11");
+  model = testing::ReplaceFirst(model, "dofs = [\"ux\", \"uy\"]", "dofs = [\"ux\", \"uy\", \"uz\", \"rx\"]");
+  model = testing::ReplaceFirst(model, "dofs = [\"uy\"]", "dofs = [\"uy\", \"uz\"]");
   // A spatial revolute joint also transmits moments about the axes normal to its pin, so the
   // general set gets moment cases at the joint nodes.
   std::string planar_set = model,
-              general_set = Replace(model, "case_set = \"planar\"", "case_set = \"general\"\nmoments = true");
+              general_set = testing::ReplaceFirst(model, "case_set = \"planar\"", "case_set = \"general\"\nmoments = true");
   const std::string c = dir_.path("coupler3d");
   WriteText(c + "_planar.toml", planar_set);
   WriteText(c + "_general.toml", general_set);
@@ -154,11 +146,11 @@ TEST_F(FourBarMethods, GeneralAndPlanarCaseSetsAgreeOnThePlanarScene) {
   }
   EXPECT_EQ(n_cases[0], 4 + 2 * 8 + 2 * 2);   // planar: 8 modes, load nodes 1 and 21
   EXPECT_EQ(n_cases[1], 12 + 9 * 8 + 6 * 2);  // general, with moments
-  const std::string follower = ReadText(Source("pipelines/fourbar/follower.toml"));
+  const std::string follower = ReadText(testing::SourcePath("pipelines/fourbar/follower.toml"));
   WriteText(dir_.path("follower.toml"), follower);
   ASSERT_EQ(RunTool("flexstress-fea", "modes -q --model " + dir_.path("follower.toml") + " -o " + dir_.path("f_modes.h5")).exit_code, 0);
-  std::string scene = ReadText(Source("pipelines/fourbar/scene.toml"));
-  scene = Replace(scene, "t_end_cycles = 6", "t_end_cycles = 1");
+  std::string scene = ReadText(testing::SourcePath("pipelines/fourbar/scene.toml"));
+  scene = testing::ReplaceFirst(scene, "t_end_cycles = 6", "t_end_cycles = 1");
   WriteText(dir_.path("scene3d.toml"), scene);
   const auto sim = RunTool("flexstress-sim", "--scene " + dir_.path("scene3d.toml") + " --modes coupler=" + c +
                                                  "_modes.h5 --modes follower=" + dir_.path("f_modes.h5") + " -o " + dir_.path("t3d.h5"));

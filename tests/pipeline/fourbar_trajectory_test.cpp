@@ -18,27 +18,20 @@ using testing::RunTool;
 using testing::TempDir;
 using testing::WriteText;
 
-std::string Source(const std::string& rel) { return std::string(FLEXSTRESS_SOURCE_DIR) + "/" + rel; }
-
-std::string Replace(std::string s, const std::string& from, const std::string& to) {
-  for (auto k = s.find(from); k != std::string::npos; k = s.find(from, k + to.size())) s.replace(k, from.size(), to);
-  return s;
-}
-
 TEST(FourBarPipeline, SimulatorTrajectoryFeedsRecoverDirectlyAndThroughCsv) {
   TempDir dir;
   for (const std::string link : {"coupler", "follower"}) {
-    ASSERT_EQ(RunTool("flexstress-fea", "modes -q --model " + Source("pipelines/fourbar/" + link + ".toml") + " -o " +
+    ASSERT_EQ(RunTool("flexstress-fea", "modes -q --model " + testing::SourcePath("pipelines/fourbar/" + link + ".toml") + " -o " +
                                             dir.path(link + "_modes.h5")).exit_code, 0);
   }
-  ASSERT_EQ(RunTool("flexstress-fea", "influence -q --model " + Source("pipelines/fourbar/coupler.toml") + " --modes " +
+  ASSERT_EQ(RunTool("flexstress-fea", "influence -q --model " + testing::SourcePath("pipelines/fourbar/coupler.toml") + " --modes " +
                                           dir.path("coupler_modes.h5") + " -o " + dir.path("coupler_inf.h5")).exit_code, 0);
   // A quarter cycle of the pipeline's scene, every 2 crank degrees.
-  std::string scene = ReadText(Source("pipelines/fourbar/scene.toml"));
-  scene = Replace(scene, "t_end_cycles = 6", "t_end_cycles = 0.25");
-  scene = Replace(scene, "outputs_per_cycle = 360", "outputs_per_cycle = 180");
+  std::string scene = ReadText(testing::SourcePath("pipelines/fourbar/scene.toml"));
+  scene = testing::ReplaceFirst(scene, "t_end_cycles = 6", "t_end_cycles = 0.25");
+  scene = testing::ReplaceFirst(scene, "outputs_per_cycle = 360", "outputs_per_cycle = 180");
   WriteText(dir.path("scene.toml"), scene);
-  WriteText(dir.path("rigid.toml"), Replace(scene, "type = \"flexible\"", "type = \"rigid\""));
+  WriteText(dir.path("rigid.toml"), testing::ReplaceAll(scene, "type = \"flexible\"", "type = \"rigid\""));
   WriteText(dir.path("points.toml"), "[[points]]\nname = \"coupler_mid\"\nbody = \"coupler\"\nelement = 10\nxi = 1.0\nfibre = \"top\"\n");
   const std::string modes = " --modes coupler=" + dir.path("coupler_modes.h5") + " --modes follower=" + dir.path("follower_modes.h5");
   const auto sim = RunTool("flexstress-sim", "--scene " + dir.path("scene.toml") + modes + " -o " + dir.path("traj.h5") +
@@ -78,20 +71,20 @@ TEST(FourBarPipeline, SimulatorTrajectoryFeedsRecoverDirectlyAndThroughCsv) {
 // to 1e-6 of the stress range (the simulator runs at rtol 1e-8).
 TEST(FourBarPipeline, ExternalRigidTrajectoryGivesTheSimulatorsQsr) {
   TempDir dir;
-  ASSERT_EQ(RunTool("flexstress-fea", "modes -q --model " + Source("pipelines/fourbar/coupler.toml") + " -o " +
+  ASSERT_EQ(RunTool("flexstress-fea", "modes -q --model " + testing::SourcePath("pipelines/fourbar/coupler.toml") + " -o " +
                                           dir.path("c.h5")).exit_code, 0);
-  ASSERT_EQ(RunTool("flexstress-fea", "modes -q --model " + Source("pipelines/fourbar/follower.toml") + " -o " +
+  ASSERT_EQ(RunTool("flexstress-fea", "modes -q --model " + testing::SourcePath("pipelines/fourbar/follower.toml") + " -o " +
                                           dir.path("f.h5")).exit_code, 0);
-  ASSERT_EQ(RunTool("flexstress-fea", "influence -q --model " + Source("pipelines/fourbar/coupler.toml") + " --modes " +
+  ASSERT_EQ(RunTool("flexstress-fea", "influence -q --model " + testing::SourcePath("pipelines/fourbar/coupler.toml") + " --modes " +
                                           dir.path("c.h5") + " -o " + dir.path("ci.h5")).exit_code, 0);
-  std::string scene = ReadText(Source("pipelines/fourbar/scene.toml"));
-  scene = Replace(scene, "t_end_cycles = 6", "t_end_cycles = 1");
-  scene = Replace(scene, "type = \"flexible\"", "type = \"rigid\"");
+  std::string scene = ReadText(testing::SourcePath("pipelines/fourbar/scene.toml"));
+  scene = testing::ReplaceFirst(scene, "t_end_cycles = 6", "t_end_cycles = 1");
+  scene = testing::ReplaceAll(scene, "type = \"flexible\"", "type = \"rigid\"");
   WriteText(dir.path("rigid.toml"), scene);
   ASSERT_EQ(RunTool("flexstress-sim", "-q --scene " + dir.path("rigid.toml") + " --modes coupler=" + dir.path("c.h5") +
                                           " --modes follower=" + dir.path("f.h5") + " -o " + dir.path("rigid.h5")).exit_code, 0);
-  const std::string cmd = "/usr/bin/python3 " + Source("scripts/fourbar_rigid_reference.py") + " " + dir.path("rigid.toml") +
-                          " " + Source("pipelines/fourbar/coupler.toml") + " " + Source("pipelines/fourbar/follower.toml") +
+  const std::string cmd = "/usr/bin/python3 " + testing::SourcePath("scripts/fourbar_rigid_reference.py") + " " + dir.path("rigid.toml") +
+                          " " + testing::SourcePath("pipelines/fourbar/coupler.toml") + " " + testing::SourcePath("pipelines/fourbar/follower.toml") +
                           " " + dir.path("external.csv");
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   WriteText(dir.path("points.toml"), "[[points]]\nname = \"coupler_mid\"\nbody = \"coupler\"\nelement = 10\nxi = 1.0\nfibre = \"top\"\n");

@@ -14,16 +14,6 @@
 namespace flexstress::testing {
 namespace {
 
-std::string MakeModes(const TempDir& dir, const LinkSpec& spec) {
-  WriteText(dir.path(spec.name + ".toml"), LinkModelToml(spec));
-  fea::ModesOptions o;
-  o.model_path = dir.path(spec.name + ".toml");
-  o.output_path = dir.path(spec.name + "_modes.h5");
-  o.quiet = true;
-  fea::RunModes(o);
-  return o.output_path;
-}
-
 FourBarSpec FlexibleSpec(const TempDir& dir, double E_factor, int elements, int modes) {
   FourBarSpec spec;
   for (const std::string name : {"coupler", "follower"}) {
@@ -36,7 +26,7 @@ FourBarSpec FlexibleSpec(const TempDir& dir, double E_factor, int elements, int 
       l.end_mass_1_kg = 0.045158;
       l.end_mass_2_kg = 0.037513;
     }
-    (name == "coupler" ? spec.coupler_modes : spec.follower_modes) = MakeModes(dir, l);
+    (name == "coupler" ? spec.coupler_modes : spec.follower_modes) = MakeLinkModes(dir, l);
   }
   spec.flexible = true;
   spec.link_last_node = elements + 1;

@@ -4,6 +4,8 @@
 #include <sstream>
 
 #include "common/progress.h"
+#include "fea/fea_run.h"
+#include "tests/support/test_support.h"
 #include "sim/scene.h"
 
 namespace flexstress::testing {
@@ -22,6 +24,16 @@ std::string LinkModelToml(const LinkSpec& s) {
     << "\ndofs = [\"uy\"]\n[modes]\ncount = " << s.modes << "\n"
     << "[influence]\ncase_set = \"planar\"\nload_nodes = [1, " << s.elements + 1 << "]\n";
   return t.str();
+}
+
+std::string MakeLinkModes(const TempDir& dir, const LinkSpec& spec) {
+  WriteText(dir.path(spec.name + ".toml"), LinkModelToml(spec));
+  fea::ModesOptions o;
+  o.model_path = dir.path(spec.name + ".toml");
+  o.output_path = dir.path(spec.name + "_modes.h5");
+  o.quiet = true;
+  fea::RunModes(o);
+  return o.output_path;
 }
 
 namespace {

@@ -15,16 +15,6 @@
 namespace flexstress::testing {
 namespace {
 
-std::string MakeModes(const TempDir& dir, const LinkSpec& spec) {
-  WriteText(dir.path(spec.name + ".toml"), LinkModelToml(spec));
-  fea::ModesOptions o;
-  o.model_path = dir.path(spec.name + ".toml");
-  o.output_path = dir.path(spec.name + "_modes.h5");
-  o.quiet = true;
-  fea::RunModes(o);
-  return o.output_path;
-}
-
 // A soft steel link (1 m, 10 x 5 mm) swinging from horizontal about a pin at node 1.
 std::string FlexiblePendulum(const std::string& modes, double zeta, double t_end_s) {
   return "[scene]\nkind = \"multibody\"\ngravity_m_s2 = [0, -9.81, 0]\n[time]\nt_end_s = " + std::to_string(t_end_s) +
@@ -49,7 +39,7 @@ LinkSpec SoftLink() {
 
 TEST(FlexiblePendulum, EnergyConservedUndampedAndDecreasingDamped) {
   TempDir dir;
-  const std::string modes = MakeModes(dir, SoftLink());
+  const std::string modes = MakeLinkModes(dir, SoftLink());
   for (double zeta : {0.0, 0.05}) {
     WriteText(dir.path("p.toml"), FlexiblePendulum(modes, zeta, 1.5));
     const sim::MultibodyResult r = SimulateSceneFile(dir.path("p.toml"));
@@ -84,7 +74,7 @@ TEST(RotatingBeam, BodyFrameTermsAndModalResponseMatchLinearFFRF) {
   TempDir dir;
   LinkSpec spec = SoftLink();
   spec.name = "beam";
-  const std::string modes_path = MakeModes(dir, spec);
+  const std::string modes_path = MakeLinkModes(dir, spec);
   const ModesData md = ReadModesFile(modes_path);
   const int m = 3;
   const double R = 0.3, d = 0.05;
@@ -159,10 +149,10 @@ class FlexibleFourBar : public ::testing::Test {
     c.name = "coupler";
     c.end_mass_1_kg = 0.045158;
     c.end_mass_2_kg = 0.037513;
-    spec_.coupler_modes = MakeModes(dir_, c);
+    spec_.coupler_modes = MakeLinkModes(dir_, c);
     LinkSpec f;
     f.name = "follower";
-    spec_.follower_modes = MakeModes(dir_, f);
+    spec_.follower_modes = MakeLinkModes(dir_, f);
     spec_.flexible = true;
     spec_.damping_ratio = 0.03;
   }

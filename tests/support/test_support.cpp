@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace flexstress::testing {
 
@@ -57,6 +58,20 @@ CommandResult RunTool(const std::string& tool, const std::string& args) {
   if (worst <= tolerance) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << "worst entry (" << r << ", " << c << "): " << a(r, c) << " vs " << b(r, c)
                                        << ", |diff|/scale = " << worst << " > " << tolerance;
+}
+
+std::string SourcePath(const std::string& relative) { return std::string(FLEXSTRESS_SOURCE_DIR) + "/" + relative; }
+
+std::string ReplaceFirst(std::string text, const std::string& from, const std::string& to) {
+  const auto k = text.find(from);
+  if (k == std::string::npos) throw std::runtime_error("'" + from + "' not found");
+  return text.replace(k, from.size(), to);
+}
+
+std::string ReplaceAll(std::string text, const std::string& from, const std::string& to) {
+  text = ReplaceFirst(text, from, to);
+  for (auto k = text.find(from); k != std::string::npos; k = text.find(from, k + to.size())) text.replace(k, from.size(), to);
+  return text;
 }
 
 std::string BeamModelToml(int elements, int modes, const std::string& extra) {

@@ -31,6 +31,14 @@ struct CommandResult {
   std::string output;  ///< stdout and stderr
 };
 
+/// Path of a file in the source tree (e.g. "pipelines/fourbar/scene.toml").
+std::string SourcePath(const std::string& relative);
+/// `text` with the first `from` replaced by `to`. @throws std::runtime_error if `from` is absent
+/// (a test editing a file must notice when the file changed under it).
+std::string ReplaceFirst(std::string text, const std::string& from, const std::string& to);
+/// `text` with every `from` replaced by `to` (at least one must be there).
+std::string ReplaceAll(std::string text, const std::string& from, const std::string& to);
+
 /// Runs one of the built tools (`tool` is e.g. "flexstress-fea") with a shell argument string.
 CommandResult RunTool(const std::string& tool, const std::string& args);
 
