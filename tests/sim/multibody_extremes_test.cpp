@@ -207,5 +207,28 @@ TEST(BadInput, SceneErrorsNameTheItemAndLeaveNoOutput) {
   EXPECT_NE(r.output.find("has no body named 'couplr'"), std::string::npos) << r.output;
 }
 
+// Refusals that keep a flexible body consistent with its load cases: a point mass added in the
+// scene (it must be in the body model, or the modes and the inertia cases miss it), and modes of
+// a consistent mass matrix (the floating-frame terms and METHOD §3 use the lumped masses).
+TEST(BadInput, FlexibleBodiesKeepTheirModelsMasses) {
+  TempDir dir;
+  FourBarSpec spec = FlexibleSpec(dir, 1.0, 20, 2);
+  const std::string scene = FourBarSceneToml(spec);
+  const std::string follower = "[[bodies]]\nname = \"follower\"";
+  WriteText(dir.path("pm.toml"), ReplaceFirst(scene, follower, "[[bodies.point_masses]]\nnode = 11\nmass_kg = 0.01\n" + follower));
+  CommandResult r = RunTool("flexstress-sim", "-q --scene " + dir.path("pm.toml") + " -o " + dir.path("t.h5"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("belongs in its body model"), std::string::npos) << r.output;
+  LinkSpec consistent;
+  consistent.name = "consistent";
+  WriteText(dir.path("consistent.toml"), ReplaceFirst(LinkModelToml(consistent), "mass = \"lumped\"", "mass = \"consistent\""));
+  ASSERT_EQ(RunTool("flexstress-fea", "modes -q --model " + dir.path("consistent.toml") + " -o " + dir.path("cm.h5")).exit_code, 0);
+  WriteText(dir.path("cm.toml"), ReplaceFirst(scene, spec.coupler_modes, dir.path("cm.h5")));
+  r = RunTool("flexstress-sim", "-q --scene " + dir.path("cm.toml") + " -o " + dir.path("t.h5"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("needs lumped-mass modes"), std::string::npos) << r.output;
+  EXPECT_FALSE(FileExists(dir.path("t.h5")));
+}
+
 }  // namespace
 }  // namespace flexstress::testing
