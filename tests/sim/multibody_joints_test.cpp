@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/error.h"
 #include "tests/sim/multibody_fixtures.h"
 #include "tests/support/test_support.h"
 
@@ -125,6 +126,22 @@ TEST(Joints, FixedJointActsAsOneBody) {
   const sim::MultibodyResult two = SimulateSceneFile(dir.path("two.toml"));
   EXPECT_TRUE(MatricesNear(two.trajectory.Body("rod", "").orientation, one.trajectory.Body("rod", "").orientation, 1e-7));
   EXPECT_TRUE(MatricesNear(two.trajectory.Body("tip", "").orientation, one.trajectory.Body("rod", "").orientation, 1e-7));
+}
+
+// A fixed joint whose frames are given opposite ways (ref2 = -x) would close turned over: x0 . y1 = 0
+// holds at 180 degrees too. The assembly refuses it and names the joint.
+TEST(Joints, TurnedOverFixedJointIsRefused) {
+  TempDir dir;
+  WriteText(dir.path("s.toml"), Header(0.1, 0.01) + Rod("rod", 0.5, 0.5) + Rod("tip", 0.5, 0.5, "position_m = [0.5, 0, 0]\n") +
+                                    Joint("pin", "revolute", "ground", "rod:1") +
+                                    Joint("weld", "fixed", "rod:2", "tip:1", "ref2 = [-1, 0, 0]\n"));
+  try {
+    SimulateSceneFile(dir.path("s.toml"));
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("joint 'weld'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("pointing opposite ways"), std::string::npos) << e.what();
+  }
 }
 
 // A crank driven through a table of (t, 0.5 t): the natural spline reproduces the line exactly.
