@@ -1,7 +1,7 @@
 # sim: multibody simulation (IDA) producing trajectory files.
 add_library(flexstress_sim fixed_body_simulation.cpp ida_integrator.cpp load_history.cpp scene.cpp sim_run.cpp
             driver_motion.cpp floating_body.cpp inertia_invariants.cpp joint_constraints.cpp multibody_scene.cpp
-            multibody_simulation.cpp multibody_system.cpp)
+            multibody_simulation.cpp multibody_system.cpp output_march.cpp)
 add_library(flexstress::sim ALIAS flexstress_sim)
 target_link_libraries(flexstress_sim PUBLIC flexstress::common Eigen3::Eigen
                       PRIVATE SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "common/error.h"
+#include "sim/output_march.h"
 
 namespace flexstress::sim {
 namespace {
@@ -90,16 +91,9 @@ SimulationResult SimulateFixedBodies(const Scene& scene, Progress& progress) {
   if (M == 0) throw InputError(scene.file + ": no body uses any mode (modes_used = 0): nothing to integrate");
   IdaIntegrator ida(2 * M, residual, jacobian, settings, scene.file);
 
-  // Output grid; rounding guards against a last point just beyond t_end by round-off.
-  const long n_out = static_cast<long>(std::floor(scene.time.t_end_s / scene.time.output_step_s + 1e-9)) + 1;
-  Eigen::VectorXd times(n_out);
-  for (long k = 0; k < n_out; ++k) times[k] = static_cast<double>(k) * scene.time.output_step_s;
-  std::vector<double> breaks;
-  for (const auto& l : scene.loads) {
-    for (double b : l.history.Breakpoints(0.0, times[n_out - 1])) breaks.push_back(b);
-  }
-  std::sort(breaks.begin(), breaks.end());
-  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+  const Eigen::VectorXd times = OutputTimes(scene.time.t_end_s, scene.time.output_step_s);
+  const long n_out = times.size();
+  const std::vector<double> breaks = LoadBreakpoints(scene.loads, times[n_out - 1]);
 
   Eigen::MatrixXd A(n_out, M), AD(n_out, M), ADD(n_out, M);
   Eigen::VectorXd y = Eigen::VectorXd::Zero(2 * M), yp(2 * M);
@@ -109,32 +103,17 @@ SimulationResult SimulateFixedBodies(const Scene& scene, Progress& progress) {
     yp.tail(M) = sys.Acceleration(t, y.head(M), y.tail(M));
     ida.Start(t, y, yp, std::vector<bool>(static_cast<size_t>(2 * M), true));
   };
-  double t_now = 0.0;
   start(0.0);
-  size_t next_break = 0;
-  for (long k = 0; k < n_out; ++k) {
-    const double t_out = times[k];
-    // Cross every breakpoint before this output: stop exactly on it, then restart.
-    while (next_break < breaks.size() && breaks[next_break] <= t_out) {
-      const double tb = breaks[next_break++];
-      if (tb > t_now) {
-        ida.Advance(tb, tb, y, yp);
-        t_now = tb;
-      }
-      start(tb);
-    }
-    if (t_out > t_now) {
-      const double tstop = next_break < breaks.size() ? breaks[next_break] : 0.0;
-      ida.Advance(t_out, tstop, y, yp);
-      t_now = t_out;
-    }
-    A.row(k) = y.head(M).transpose();
-    AD.row(k) = y.tail(M).transpose();
-    ADD.row(k) = sys.Acceleration(t_out, y.head(M), y.tail(M)).transpose();
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "t = %.6g s of %.6g s", t_out, times[n_out - 1]);
-    progress.Update(buf);
-  }
+  MarchOutputs(
+      times, breaks, [&](double tout, double tstop) { ida.Advance(tout, tstop, y, yp); }, start,
+      [&](long k, double t_out) {
+        A.row(k) = y.head(M).transpose();
+        AD.row(k) = y.tail(M).transpose();
+        ADD.row(k) = sys.Acceleration(t_out, y.head(M), y.tail(M)).transpose();
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "t = %.6g s of %.6g s", t_out, times[n_out - 1]);
+        progress.Update(buf);
+      });
 
   SimulationResult result;
   result.trajectory.motion = "fixed";

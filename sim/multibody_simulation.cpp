@@ -8,6 +8,7 @@
 
 #include "common/format.h"
 #include "common/error.h"
+#include "sim/output_march.h"
 
 namespace flexstress::sim {
 namespace {
@@ -71,15 +72,9 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
   IdaIntegrator ida(sys.n(), residual, jacobian, settings, model.file);
   const std::vector<bool> mask = sys.DifferentialMask();
 
-  const long n_out = static_cast<long>(std::floor(time.t_end_s / time.output_step_s + 1e-9)) + 1;
-  Eigen::VectorXd times(n_out);
-  for (long k = 0; k < n_out; ++k) times[k] = static_cast<double>(k) * time.output_step_s;
-  std::vector<double> breaks;
-  for (const auto& l : model.loads) {
-    for (double b : l.history.Breakpoints(0.0, times[n_out - 1])) breaks.push_back(b);
-  }
-  std::sort(breaks.begin(), breaks.end());
-  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+  const Eigen::VectorXd times = OutputTimes(time.t_end_s, time.output_step_s);
+  const long n_out = times.size();
+  const std::vector<double> breaks = LoadBreakpoints(model.loads, times[n_out - 1]);
 
   // Output arrays.
   const size_t nb = model.bodies.size();
@@ -196,27 +191,17 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
   };
 
   result.start_conditioning = start_conditioning;
-  double t_now = 0.0;
   ida.Start(0.0, y, yp, mask);
-  size_t next_break = 0;
-  for (long k = 0; k < n_out; ++k) {
-    const double t_out = times[k];
-    while (next_break < breaks.size() && breaks[next_break] <= t_out) {
-      const double tb = breaks[next_break++];
-      if (tb > t_now) {
-        advance(tb, tb);
-        t_now = tb;
-      }
-      sys.Reinitialise(tb, y, yp);
-      ida.Start(tb, y, yp, mask);
-    }
-    if (t_out > t_now) {
-      advance(t_out, next_break < breaks.size() ? breaks[next_break] : 0.0);
-      t_now = t_out;
-    }
-    record(k, t_out);
-    progress.Update("t = " + Fmt(t_out) + " s of " + Fmt(times[n_out - 1]) + " s");
-  }
+  MarchOutputs(
+      times, breaks, advance,
+      [&](double tb) {
+        sys.Reinitialise(tb, y, yp);
+        ida.Start(tb, y, yp, mask);
+      },
+      [&](long k, double t_out) {
+        record(k, t_out);
+        progress.Update("t = " + Fmt(t_out) + " s of " + Fmt(times[n_out - 1]) + " s");
+      });
   result.stats = ida.stats();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_wall).count();
   return result;

@@ -18,6 +18,21 @@ namespace flexstress::sim {
 namespace {
 std::string Fmt(double v) { return FormatNumber(v); }
 
+// Summary attributes every simulation writes: kind, sizes, IDA's counters, tolerances, time.
+std::vector<std::pair<std::string, std::string>> RunSummary(const Scene& scene, const SimSummary& s) {
+  return {{"kind", scene.kind},
+          {"n_bodies", std::to_string(s.n_bodies)},
+          {"n_output_steps", std::to_string(s.n_steps_out)},
+          {"ida_steps", std::to_string(s.stats.steps)},
+          {"ida_residual_evals", std::to_string(s.stats.residual_evals)},
+          {"ida_jacobian_evals", std::to_string(s.stats.jacobian_evals)},
+          {"ida_error_test_failures", std::to_string(s.stats.error_test_failures)},
+          {"ida_nonlinear_failures", std::to_string(s.stats.nonlinear_failures)},
+          {"rtol", Fmt(scene.time.rtol)},
+          {"atol", Fmt(scene.time.atol)},
+          {"seconds", Fmt(s.seconds)}};
+}
+
 void DescribeMultibody(const Scene& scene, const Progress& progress) {
   const MultibodyModel& m = scene.multibody;
   const bool planar = scene.formulation == Formulation::kPlanar;
@@ -80,23 +95,13 @@ static SimSummary RunMultibody(const SimOptions& options, const Scene& scene, Pr
                   "(sigma_min/sigma_max = " + Fmt(r.worst_conditioning) + ", " + Fmt(r.start_conditioning) + " at the start, weakest along " + r.worst_conditioning_row +
                   "): the mechanism passed close to a toggle position; check the reactions there");
   }
-  Provenance p{"flexstress-sim", options.Describe(),
-               {{"kind", scene.kind},
-                {"formulation", scene.formulation == Formulation::kPlanar ? "planar" : "spatial"},
-                {"n_bodies", std::to_string(summary.n_bodies)},
-                {"n_output_steps", std::to_string(summary.n_steps_out)},
-                {"ida_steps", std::to_string(r.stats.steps)},
-                {"ida_residual_evals", std::to_string(r.stats.residual_evals)},
-                {"ida_jacobian_evals", std::to_string(r.stats.jacobian_evals)},
-                {"ida_error_test_failures", std::to_string(r.stats.error_test_failures)},
-                {"ida_nonlinear_failures", std::to_string(r.stats.nonlinear_failures)},
+  Provenance p{"flexstress-sim", options.Describe(), RunSummary(scene, summary)};
+  p.summary.insert(p.summary.end(),
+               {{"formulation", scene.formulation == Formulation::kPlanar ? "planar" : "spatial"},
                 {"redundant_constraint_rows", std::to_string(r.redundant_rows.size())},
                 {"max_position_residual", Fmt(tr.position_residual.maxCoeff())},
                 {"max_velocity_residual", Fmt(tr.velocity_residual.maxCoeff())},
-                {"min_constraint_conditioning", Fmt(r.worst_conditioning)},
-                {"rtol", Fmt(scene.time.rtol)},
-                {"atol", Fmt(scene.time.atol)},
-                {"seconds", Fmt(r.seconds)}}};
+                {"min_constraint_conditioning", Fmt(r.worst_conditioning)}});
   WriteTrajectoryFile(options.output_path, tr, p);
   if (!options.csv_path.empty()) WriteTrajectoryCsv(options.csv_path, tr, options.csv_body);
   progress.Line("wrote " + options.output_path);
@@ -165,17 +170,7 @@ SimSummary RunSim(const SimOptions& options) {
                 std::to_string(r.stats.steps) + " steps, " + std::to_string(r.stats.residual_evals) +
                 " residuals, " + std::to_string(r.stats.jacobian_evals) + " Jacobians, " +
                 std::to_string(r.stats.error_test_failures) + " error-test failures, " + Fmt(r.seconds) + " s");
-  Provenance p{"flexstress-sim", options.Describe(),
-               {{"kind", scene.kind},
-                {"n_bodies", std::to_string(summary.n_bodies)},
-                {"n_output_steps", std::to_string(summary.n_steps_out)},
-                {"ida_steps", std::to_string(r.stats.steps)},
-                {"ida_residual_evals", std::to_string(r.stats.residual_evals)},
-                {"ida_jacobian_evals", std::to_string(r.stats.jacobian_evals)},
-                {"ida_error_test_failures", std::to_string(r.stats.error_test_failures)},
-                {"rtol", Fmt(scene.time.rtol)},
-                {"atol", Fmt(scene.time.atol)},
-                {"seconds", Fmt(r.seconds)}}};
+  const Provenance p{"flexstress-sim", options.Describe(), RunSummary(scene, summary)};
   WriteTrajectoryFile(options.output_path, r.trajectory, p);
   if (!options.csv_path.empty()) WriteTrajectoryCsv(options.csv_path, r.trajectory, options.csv_body);
   progress.Line("wrote " + options.output_path);

@@ -1,0 +1,39 @@
+// The shared output loop.
+#include "sim/output_march.h"
+
+#include <cmath>
+
+namespace flexstress::sim {
+
+Eigen::VectorXd OutputTimes(double t_end_s, double output_step_s) {
+  const long n_out = static_cast<long>(std::floor(t_end_s / output_step_s + 1e-9)) + 1;
+  Eigen::VectorXd times(n_out);
+  for (long k = 0; k < n_out; ++k) times[k] = static_cast<double>(k) * output_step_s;
+  return times;
+}
+
+void MarchOutputs(const Eigen::VectorXd& times, const std::vector<double>& breaks,
+                  const std::function<void(double, double)>& advance, const std::function<void(double)>& restart,
+                  const std::function<void(long, double)>& output) {
+  double t_now = times.size() ? times[0] : 0.0;
+  size_t next_break = 0;
+  for (long k = 0; k < times.size(); ++k) {
+    const double t_out = times[k];
+    // Cross every breakpoint before this output: stop exactly on it, then restart.
+    while (next_break < breaks.size() && breaks[next_break] <= t_out) {
+      const double tb = breaks[next_break++];
+      if (tb > t_now) {
+        advance(tb, tb);
+        t_now = tb;
+      }
+      restart(tb);
+    }
+    if (t_out > t_now) {
+      advance(t_out, next_break < breaks.size() ? breaks[next_break] : 0.0);
+      t_now = t_out;
+    }
+    output(k, t_out);
+  }
+}
+
+}  // namespace flexstress::sim
