@@ -13,7 +13,7 @@
 #include "common/stress_file.h"
 #include "common/trajectory_csv.h"
 #include "common/trajectory_file.h"
-#include "recover/stress_points.h"
+#include "common/stress_points.h"
 #include "recover/superposition.h"
 
 namespace flexstress::recover {

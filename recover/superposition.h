@@ -8,7 +8,7 @@
 
 #include "common/influence_file.h"
 #include "common/trajectory_file.h"
-#include "recover/stress_points.h"
+#include "common/stress_points.h"
 
 namespace flexstress::recover {
 

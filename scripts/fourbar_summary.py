@@ -5,6 +5,7 @@ last (steady) crank cycle by MAM, MDM (flexible-link trajectory) and QSR (rigid-
 Usage: fourbar_summary.py RUN_DIR SCENE
 Reads RUN_DIR/stress_modal.csv, RUN_DIR/stress_qsr.csv, RUN_DIR/stress_reference.csv (MAM with
 all 8 modes: the linear-elastic limit) and RUN_DIR/stress_nogravity.csv from flexstress-recover,
+RUN_DIR/stress_nodal.csv (nodal-beam links, the geometrically exact reference) from flexstress-sim,
 and the scene's
 driver (crank speed, initial angle) and time settings; writes RUN_DIR/stress.csv (all steps, with
 a crank_deg column counted from the start, not wrapped), RUN_DIR/summary.txt and RUN_DIR/fourbar.png.
@@ -47,9 +48,11 @@ def main():
     cycles, per_cycle = scene["time"]["t_end_cycles"], scene["time"]["outputs_per_cycle"]
     modal, qsr = read_csv(os.path.join(run_dir, "stress_modal.csv")), read_csv(os.path.join(run_dir, "stress_qsr.csv"))
     ref = read_csv(os.path.join(run_dir, "stress_reference.csv"))
+    nodal = read_csv(os.path.join(run_dir, "stress_nodal.csv"))
     t = modal["t_s"]
-    if len(qsr["t_s"]) != len(t) or max(abs(a - b) for a, b in zip(t, qsr["t_s"])) > 1e-12:
-        sys.exit("fourbar_summary.py: the flexible and rigid runs have different output times")
+    for other, what in ((qsr, "rigid"), (nodal, "nodal-beam")):
+        if len(other["t_s"]) != len(t) or max(abs(a - b) for a, b in zip(t, other["t_s"])) > 1e-12:
+            sys.exit(f"fourbar_summary.py: the flexible and {what} runs have different output times")
     crank_deg = [initial_deg + 6.0 * rpm * x for x in t]  # rpm * 360 / 60
     series = {}
     for p in POINTS:
@@ -57,10 +60,11 @@ def main():
             src = qsr if m == "qsr" else modal
             series[(p, m)] = src[f"{p}/{m}/sxx"]
         series[(p, "limit")] = ref[f"{p}/mam/sxx"]
+        series[(p, "nodal")] = nodal[f"{p}/nodal/sxx"]
     out = os.path.join(run_dir, "stress.csv")
     with open(out + ".partial", "w", newline="") as f:
         w = csv.writer(f)
-        cols = METHODS + ["limit"]
+        cols = METHODS + ["limit", "nodal"]
         w.writerow(["t_s", "crank_deg"] + [f"{p}/{m}/sxx" for p in POINTS for m in cols])
         for k in range(len(t)):
             w.writerow([repr(t[k]), repr(crank_deg[k])] + [repr(series[(p, m)][k]) for p in POINTS for m in cols])
@@ -72,16 +76,31 @@ def main():
     lines = [f"Four-bar (paper Table 1), {rpm:g} rpm, 2 modes per link, 3 % damping: midspan normal stress",
              f"at the outer fibre over the last crank cycle ({int(cycles) - 1} to {int(cycles)}), in MPa.",
              "MAM and MDM from the flexible-link run, QSR from the same scene with rigid links.", "",
-             "LIMIT is MAM with all 8 modes per link, the linear-elastic limit (docs/fourbar-study.md).", "",
-             f"{'point':<14}{'method':<8}{'peak':>10}{'trough':>10}{'range':>10}{'max|x - LIMIT|/range':>22}"]
+             "LIMIT is MAM with all 8 modes per link, the linear-elastic limit (docs/fourbar-study.md).",
+             "NODAL is the geometrically exact answer: both links as co-rotational nodal beams",
+             "(docs/nodal-beams.md), refined until converged (bench/RESULTS.md).", "",
+             f"{'point':<14}{'method':<8}{'peak':>10}{'trough':>10}{'range':>10}{'vs LIMIT':>12}{'vs NODAL':>12}",
+             f"{'':<14}{'':<8}{'':>10}{'':>10}{'':>10}{'(max|dx|/range of the reference)':>24}"]
+    gap, mam_err = {}, {}
     for p in POINTS:
-        lim = series[(p, "limit")][last]
-        rng = max(lim) - min(lim)
-        for m in METHODS + ["limit"]:
+        refs = {r: series[(p, r)][last] for r in ("limit", "nodal")}
+        for m in METHODS + ["limit", "nodal"]:
             s = series[(p, m)][last]
-            dev = max(abs(a - b) for a, b in zip(s, lim)) / rng
+            dev = [max(abs(a - b) for a, b in zip(s, x)) / (max(x) - min(x)) for x in refs.values()]
             lines.append(f"{p:<14}{m.upper():<8}{max(s) / 1e6:>10.3f}{min(s) / 1e6:>10.3f}{(max(s) - min(s)) / 1e6:>10.3f}"
-                         f"{dev:>22.3e}")
+                         f"{dev[0]:>12.3e}{dev[1]:>12.3e}")
+            if m == "limit":
+                gap[p] = dev[1]
+            if m == "mam":
+                mam_err[p] = dev[0]
+    differ = " and ".join(f"{100 * gap[p]:.2g} % ({p})" for p in POINTS)
+    if min(gap[p] / max(mam_err[p], 1e-12) for p in POINTS) > 3:
+        lines += ["", f"The two references DIFFER by {differ} of the nodal range, more than MAM's error against the",
+                  "linear limit: the axial forces (below) stiffen the coupler and soften the follower, which a linear",
+                  "floating-frame model cannot show. MAM reproduces the linear model; here the linear model itself is",
+                  "the larger error (docs/fourbar-study.md)."]
+    else:
+        lines += ["", f"The two references agree to {differ} of the nodal range: the linear model holds here."]
     nog = read_csv(os.path.join(run_dir, "stress_nogravity.csv"))
     lines += ["", "Without gravity (same scene, gravity_m_s2 = 0), MAM and MDM:"]
     for p in POINTS:
@@ -103,8 +122,15 @@ def main():
                          " the linear model leaves its stiffening/softening out.")
         except ValueError:
             lines.append(f"{link}: axial-force indicator not available")
-    lines += ["", "Trade study and speed sweep: docs/fourbar-study.md (make -f Makefile.pipeline fourbar-trade).",
-              "The geometrically exact (nodal-beam) reference is not built yet (open issue)."]
+    for link in ("coupler", "follower"):
+        ratio, force = attributes(os.path.join(run_dir, "stress_nodal.h5"),
+                                  [f"summary.axial_force_ratio.{link}", f"summary.axial_force_N.{link}"])
+        try:
+            lines.append(f"{link}, nodal beams: axial force up to {100 * float(ratio):.1f} % of the Euler load "
+                         f"({'compression' if float(force) < 0 else 'tension'}).")
+        except ValueError:
+            pass
+    lines += ["", "Trade study and speed sweep: docs/fourbar-study.md (make -f Makefile.pipeline fourbar-trade)."]
     text = "\n".join(lines) + "\n"
     with open(os.path.join(run_dir, "summary.txt"), "w") as f:
         f.write(text)
@@ -116,10 +142,10 @@ def main():
         return
     fig, axes = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
     angle = [a - crank_deg[last.start] for a in crank_deg[last]]
-    style = {"limit": ("linear-elastic limit (8 modes)", "k-"), "mam": ("MAM", "-"), "mdm": ("MDM", "--"),
-             "qsr": ("QSR", ":")}
+    style = {"limit": ("linear-elastic limit (8 modes)", "k-"), "nodal": ("nodal beams (geometrically exact)", "r-"),
+             "mam": ("MAM", "-"), "mdm": ("MDM", "--"), "qsr": ("QSR", ":")}
     for ax, p in zip(axes, POINTS):
-        for m in ["limit"] + METHODS:
+        for m in ["limit", "nodal"] + METHODS:
             ax.plot(angle, [x / 1e6 for x in series[(p, m)][last]], style[m][1], label=style[m][0])
         ax.set_ylabel(f"{p} stress [MPa]")
         ax.grid(True, alpha=0.3)

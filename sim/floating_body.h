@@ -30,6 +30,7 @@ struct BodyModel {
   Eigen::MatrixXd psi;         ///< (3n x m) rotational mode shapes
   Eigen::VectorXd omega_rad_s, damping_ratio;  ///< (m)
   bool planar_modes = true;    ///< no out-of-plane translation or in-plane rotation in any mode
+  int nodal_beam = -1;         ///< >= 0: a node of this nodal beam (MultibodyModel::beams), not a user body
   // Initial guess of the pose and velocity (inertial), corrected by the assembly.
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();

@@ -3,6 +3,7 @@
 // Sample runs:
 //   flexstress-sim --scene pipelines/beam/scenes/step.toml --modes beam=runs/beam/modes.h5 -o runs/beam/step/trajectory.h5
 //   flexstress-sim --scene scene.toml -o traj.h5 --csv beam=traj.csv --rtol 1e-10
+//   flexstress-sim --scene nodal.toml -o traj.h5 --points points.toml --stress nodal.h5
 #include <cstdio>
 
 #include <CLI/CLI.hpp>
@@ -25,6 +26,9 @@ int DoMain(int argc, char** argv) {
   app.add_option("--rtol", o.rtol, "relative tolerance (overrides the scene)");
   app.add_option("--atol", o.atol, "absolute tolerance (overrides the scene)");
   app.add_option("--formulation", o.formulation, "auto, planar or spatial (overrides the scene)");
+  app.add_option("--points", o.points_path, "stress points; those on nodal beams are evaluated here (with --stress)");
+  app.add_option("--stress", o.stress_path, "stress file of the nodal-beam points (HDF5, method nodal)");
+  app.add_option("--stress-csv", o.stress_csv_path, "also write those stresses as CSV");
   app.add_flag("-q,--quiet", o.quiet, "no progress on stderr");
   try {
     app.parse(argc, argv);

@@ -9,27 +9,10 @@
 #include "common/error.h"
 #include "common/toml_table.h"
 #include "sim/scene.h"
+#include "sim/scene_parsing.h"
 
 namespace flexstress::sim {
 namespace {
-
-Eigen::Vector3d GetVector(TomlTable& t, const std::string& key, const Eigen::Vector3d& fallback) {
-  if (!t.Has(key)) return fallback;
-  const auto v = t.GetDoubles(key, 3);
-  return {v[0], v[1], v[2]};
-}
-
-Eigen::Vector3d GetUnit(TomlTable& t, const std::string& key, const Eigen::Vector3d& fallback) {
-  const Eigen::Vector3d v = GetVector(t, key, fallback);
-  if (!(v.norm() > 0) || !v.allFinite()) t.Fail(key, "must be a non-zero vector");
-  return v.normalized();
-}
-
-std::string ResolvePath(const std::string& base_dir, const std::string& p) {
-  std::filesystem::path fp = p;
-  if (fp.is_relative()) fp = std::filesystem::path(base_dir) / fp;
-  return fp.string();
-}
 
 // Body with its nodes from a modes file (flexible, or rigid with the lumped masses of the model).
 void FromModesFile(TomlTable& b, BodyModel& body, const std::string& path, bool flexible) {
@@ -160,46 +143,77 @@ BodyModel ParseBody(TomlTable& b, const std::map<std::string, std::string>& over
     body.inertia.AddPointMass(pm.GetPositive("mass_kg"), body.node_xyz_m.row(p).transpose());
     pm.RejectUnknownKeys();
   }
-  body.position_m = GetVector(b, "position_m", Eigen::Vector3d::Zero());
-  const double angle = b.GetDouble("angle_deg", 0.0) * M_PI / 180.0;
-  body.rotation = Eigen::AngleAxisd(angle, GetUnit(b, "rotation_axis", Eigen::Vector3d::UnitZ())).toRotationMatrix();
-  body.velocity_m_s = GetVector(b, "velocity_m_s", Eigen::Vector3d::Zero());
-  body.angular_velocity_rad_s = GetVector(b, "angular_velocity_rad_s", Eigen::Vector3d::Zero());
+  ParsePose(b, body);
   b.RejectUnknownKeys();
   return body;
 }
 
 int FindBody(const std::vector<BodyModel>& bodies, const std::string& name) {
   for (size_t k = 0; k < bodies.size(); ++k) {
-    if (bodies[k].name == name) return static_cast<int>(k);
+    if (bodies[k].nodal_beam < 0 && bodies[k].name == name) return static_cast<int>(k);
   }
   return -2;
 }
 
-std::string BodyNames(const std::vector<BodyModel>& bodies) {
+int FindBeam(const MultibodyModel& m, const std::string& name) {
+  for (size_t k = 0; k < m.beams.size(); ++k) {
+    if (m.beams[k].name == name) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+std::string BodyNames(const MultibodyModel& m) {
   std::string s = "ground";
-  for (const auto& b : bodies) s += ", " + b.name;
+  for (const auto& b : m.bodies) {
+    if (b.nodal_beam < 0) s += ", " + b.name;
+  }
+  for (const auto& b : m.beams) s += ", " + b.name;
   return s;
 }
 
-JointSide ParseSide(TomlTable& j, const std::vector<BodyModel>& bodies, int k) {
+// The body and node of an attachment: a node of a nodal beam is a body of its own.
+struct NodeRef {
+  int body = -1, node = -1;
+  std::int64_t node_id = -1;
+};
+NodeRef FindNode(TomlTable& t, const MultibodyModel& m, int body, const std::string& body_key, const std::string& node_key) {
+  NodeRef r;
+  r.node_id = t.GetInt(node_key);
+  const std::string name = t.GetString(body_key);
+  const int beam = FindBeam(m, name);
+  if (beam >= 0) {
+    const NodalBeamModel& nb = m.beams[static_cast<size_t>(beam)];
+    const int i = nb.NodeIndex(r.node_id);
+    if (i < 0) t.Fail(node_key, "nodal beam '" + name + "' has no node " + std::to_string(r.node_id) + " (see " + nb.model_path + ")");
+    r.body = nb.first_body + i;
+    r.node = 0;
+    return r;
+  }
+  const BodyModel& b = m.bodies[static_cast<size_t>(body)];
+  r.body = body;
+  r.node = b.NodeIndex(r.node_id);
+  if (r.node < 0) {
+    t.Fail(node_key, "body '" + b.name + "' has no node " + std::to_string(r.node_id) +
+                         (b.modes_path.empty() ? "" : " (see " + b.modes_path + ")"));
+  }
+  return r;
+}
+
+JointSide ParseSide(TomlTable& j, const MultibodyModel& m, int k) {
   const std::string n = std::to_string(k);
   JointSide s;
   const std::string body = j.GetString("body" + n);
-  s.body = body == "ground" ? -1 : FindBody(bodies, body);
-  if (s.body == -2) j.Fail("body" + n, "no body named '" + body + "' (bodies: " + BodyNames(bodies) + ")");
-  if (s.body < 0) {
+  s.body = body == "ground" ? -1 : FindBody(m.bodies, body);
+  if (s.body == -2 && FindBeam(m, body) < 0) j.Fail("body" + n, "no body named '" + body + "' (bodies: " + BodyNames(m) + ")");
+  if (s.body == -1) {
     if (j.Has("node" + n)) j.Fail("node" + n, "ground has no nodes: give point" + n + "_m = [x, y, z]");
     s.ground_point = GetVector(j, "point" + n + "_m", Eigen::Vector3d::Zero());
   } else {
-    const BodyModel& b = bodies[static_cast<size_t>(s.body)];
     if (j.Has("point" + n + "_m")) j.Fail("point" + n + "_m", "a body is joined at one of its nodes: give node" + n);
-    s.node_id = j.GetInt("node" + n);
-    s.node = b.NodeIndex(s.node_id);
-    if (s.node < 0) {
-      j.Fail("node" + n, "body '" + b.name + "' has no node " + std::to_string(s.node_id) +
-                             (b.modes_path.empty() ? "" : " (see " + b.modes_path + ")"));
-    }
+    const NodeRef r = FindNode(j, m, s.body, "body" + n, "node" + n);
+    s.body = r.body;
+    s.node = r.node;
+    s.node_id = r.node_id;
   }
   s.axis = GetUnit(j, "axis" + n, Eigen::Vector3d::UnitZ());
   Eigen::Vector3d ref = GetVector(j, "ref" + n, std::abs(s.axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY());
@@ -297,9 +311,19 @@ void ParseMultibodyScene(TomlTable& root, Scene& s, const std::map<std::string, 
   }
   if (!formulation_override.empty()) formulation = formulation_override;
   for (auto& b : root.GetTableArray("bodies")) {
-    BodyModel body = ParseBody(b, modes_overrides, base_dir);
-    if (FindBody(m.bodies, body.name) >= 0) b.Fail("name", "body '" + body.name + "' defined twice");
-    m.bodies.push_back(std::move(body));
+    const std::string name = b.GetString("name");
+    if (FindBody(m.bodies, name) >= 0 || FindBeam(m, name) >= 0) b.Fail("name", "body '" + name + "' defined twice");
+    if (b.GetChoice("type", {"rigid", "flexible", "nodal_beam"}) == "nodal_beam") {
+      if (name == "ground" || name.empty() || name.find('/') != std::string::npos) {
+        b.Fail("name", "must be non-empty, without '/' and not 'ground'");
+      }
+      if (modes_overrides.count(name)) {
+        throw InputError("--modes " + name + "=...: body '" + name + "' is a nodal beam, which has no modes file");
+      }
+      AddNodalBeam(b, base_dir, m);
+      continue;
+    }
+    m.bodies.push_back(ParseBody(b, modes_overrides, base_dir));
   }
   if (m.bodies.empty()) throw InputError(AtLocation(s.file, 0, "no [[bodies]]"));
   std::vector<std::string> attachment_names;
@@ -319,7 +343,7 @@ void ParseMultibodyScene(TomlTable& root, Scene& s, const std::map<std::string, 
     jm.type = type == "revolute" ? JointType::kRevolute
               : type == "spherical" ? JointType::kSpherical
               : type == "prismatic" ? JointType::kPrismatic : JointType::kFixed;
-    jm.side = {ParseSide(j, m.bodies, 1), ParseSide(j, m.bodies, 2)};
+    jm.side = {ParseSide(j, m, 1), ParseSide(j, m, 2)};
     if (jm.side[0].body == jm.side[1].body) j.Fail("body2", "a joint needs two different bodies");
     j.RejectUnknownKeys();
     m.joints.push_back(jm);
@@ -351,22 +375,27 @@ void ParseMultibodyScene(TomlTable& root, Scene& s, const std::map<std::string, 
     load.name = l.GetString("name");
     unique_name(l, load.name);
     const std::string body = l.GetString("body");
-    load.body = FindBody(m.bodies, body);
-    if (load.body < 0) l.Fail("body", "no body named '" + body + "' (loads act on bodies, not on ground)");
+    const int found = FindBody(m.bodies, body), beam = FindBeam(m, body);
+    if (found < 0 && beam < 0) l.Fail("body", "no body named '" + body + "' (loads act on bodies, not on ground)");
+    const NodeRef r = FindNode(l, m, found, "body", "node");
+    load.body = r.body;
+    load.node = r.node;
+    load.node_id = r.node_id;
     const BodyModel& b = m.bodies[static_cast<size_t>(load.body)];
-    load.node_id = l.GetInt("node");
-    load.node = b.NodeIndex(load.node_id);
-    if (load.node < 0) l.Fail("node", "body '" + body + "' has no node " + std::to_string(load.node_id));
     load.torque = l.GetChoice("kind", {"force", "torque"}, "force") == "torque";
     load.body_frame = l.GetChoice("frame", {"inertial", "body"}, "inertial") == "body";
     if (!l.Has("direction")) l.Fail("direction", "required: the direction of the force or torque, e.g. [0, -1, 0]");
     load.direction = GetUnit(l, "direction", Eigen::Vector3d::UnitX());
-    const double w1 = b.n_modes() ? b.omega_rad_s[0] : 0.0;
+    const double w1 = beam >= 0 ? m.beams[static_cast<size_t>(beam)].omega1_rad_s : b.n_modes() ? b.omega_rad_s[0] : 0.0;
     load.history = LoadHistory::Parse(l, w1, base_dir, load.torque ? "amplitude_Nm" : "amplitude_N");
     l.RejectUnknownKeys();
     m.loads.push_back(std::move(load));
   }
   s.formulation = ChooseFormulation(m, formulation, s.formulation_reason);
+  if (s.formulation == Formulation::kSpatial && !m.beams.empty()) {
+    throw InputError(s.file + ": nodal beam '" + m.beams.front().name + "' needs the planar formulation, but the scene is "
+                     "spatial (" + s.formulation_reason + "); nodal beams are planar co-rotational elements in this version");
+  }
   {
     TomlTable t = root.GetTable("time");
     double period = 0;

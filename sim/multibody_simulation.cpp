@@ -23,7 +23,7 @@ struct AttachmentSource {
 }  // namespace
 
 MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, const TimeSettings& time,
-                                  Progress& progress) {
+                                  Progress& progress, const std::vector<NodalStressPoint>& points) {
   const auto t0_wall = std::chrono::steady_clock::now();
   MultibodySystem sys(model, f);
   Eigen::VectorXd y, yp;
@@ -32,10 +32,13 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
   result.redundant_rows = sys.RedundantRows();
   result.n_coordinates = sys.nv();
   for (const auto& b : sys.bodies()) result.n_modal += b.n_modes();
+  // A nodal beam's node coordinates beyond its rigid motion are its deformation: count them with
+  // the modal ones.
+  for (const auto& nb : model.beams) result.n_modal += 3 * nb.n_nodes() - 3;
   result.n_independent_rows = sys.n_active_rows();
   progress.Line("mechanism: " + std::to_string(result.n_coordinates - result.n_modal - result.n_independent_rows) +
                 " rigid-body degrees of freedom left by the joints and drivers, " + std::to_string(result.n_modal) +
-                " modal; " + std::to_string(result.n_independent_rows) + " independent constraint rows");
+                " deformation (modal or nodal-beam); " + std::to_string(result.n_independent_rows) + " independent constraint rows");
   if (!result.redundant_rows.empty()) {
     std::string rows;
     for (const auto& s : result.redundant_rows) rows += "\n  " + s;
@@ -78,6 +81,7 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
 
   // Output arrays.
   const size_t nb = model.bodies.size();
+  std::vector<int> traj_index(nb, -1);   // nodes of nodal beams have no trajectory
   TrajectoryData& tr = result.trajectory;
   tr.motion = f == Formulation::kPlanar ? "planar" : "spatial";
   tr.time_s = times;
@@ -87,6 +91,8 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
   std::vector<std::vector<AttachmentSource>> sources(nb);
   for (size_t b = 0; b < nb; ++b) {
     const BodyModel& bm = model.bodies[b];
+    if (bm.nodal_beam >= 0) continue;
+    traj_index[b] = static_cast<int>(tr.bodies.size());
     const int m = bm.n_modes();
     BodyTrajectory bt;
     bt.name = bm.name;
@@ -122,16 +128,54 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
     tr.bodies.push_back(std::move(bt));
   }
 
+  StressData& st = result.nodal_stress;
+  if (!points.empty()) {
+    st.time_s = times;
+    st.methods = {"nodal"};
+    st.sxx_Pa = {Eigen::MatrixXd(n_out, static_cast<long>(points.size()))};
+    for (const auto& p : points) {
+      st.points.push_back(p.name);
+      st.point_bodies.push_back(model.beams[static_cast<size_t>(p.beam)].name);
+    }
+  }
+  result.axial_peaks.resize(model.beams.size());
+  for (const auto& beam : model.beams) result.beam_node_states.emplace_back(n_out, 3 * beam.n_nodes());
+  auto record_beams = [&](long k, double t) {
+    auto coords = [&](const NodalBeamModel& beam, const NodalElement& e) {
+      Eigen::Matrix<double, 6, 1> q;
+      q.head<3>() = y.segment<3>(sys.q_offset(beam.first_body + e.node_a));
+      q.tail<3>() = y.segment<3>(sys.q_offset(beam.first_body + e.node_b));
+      return q;
+    };
+    for (size_t p = 0; p < points.size(); ++p) {
+      const NodalBeamModel& beam = model.beams[static_cast<size_t>(points[p].beam)];
+      const NodalElement& e = beam.elements[static_cast<size_t>(points[p].element)];
+      const Eigen::Vector2d nm = SectionResultants(e, coords(beam, e), points[p].xi);
+      st.sxx_Pa[0](k, static_cast<long>(p)) = nm[0] / beam.A_m2 - nm[1] * points[p].y_m / beam.Iz_m4;
+    }
+    for (size_t b = 0; b < model.beams.size(); ++b) {
+      const NodalBeamModel& beam = model.beams[b];
+      for (int i = 0; i < beam.n_nodes(); ++i) {
+        result.beam_node_states[b].block<1, 3>(k, 3 * i) = y.segment<3>(sys.q_offset(beam.first_body + i)).transpose();
+      }
+      for (const auto& e : beam.elements) {
+        const double N = SectionResultants(e, coords(beam, e), 0.5)[0];
+        if (std::abs(N) > std::abs(result.axial_peaks[b].force_N)) result.axial_peaks[b] = {N, t, e.id};
+      }
+    }
+  };
   auto record = [&](long k, double t) {
     const Dynamics d = sys.Solve(t, y);
     tr.position_residual[k] = d.position_residual;
     tr.velocity_residual[k] = d.velocity_residual;
     tr.energy_J.row(k) = sys.Energy(y).transpose();
+    record_beams(k, t);
     for (size_t b = 0; b < nb; ++b) {
+      if (traj_index[b] < 0) continue;
       const FloatingBody& body = sys.bodies()[b];
       const BodyState& s = d.states[b];
       const Eigen::VectorXd nu_dot = s.T * d.v_dot.segment(sys.v_offset(static_cast<int>(b)), body.nv());
-      BodyTrajectory& bt = tr.bodies[b];
+      BodyTrajectory& bt = tr.bodies[static_cast<size_t>(traj_index[b])];
       const int m = body.n_modes();
       bt.rdd.row(k) = nu_dot.head<3>().transpose();
       bt.wd.row(k) = nu_dot.segment<3>(3).transpose();

@@ -2,10 +2,12 @@
 #include "sim/multibody_system.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 
 #include "common/format.h"
 #include "common/error.h"
@@ -26,11 +28,81 @@ MultibodySystem::MultibodySystem(const MultibodyModel& model, Formulation f)
   }
   active_.resize(static_cast<size_t>(constraints_.n_rows()));
   for (int r = 0; r < constraints_.n_rows(); ++r) active_[static_cast<size_t>(r)] = r;
+  std::vector<bool> attached(bodies_.size(), false);
+  for (const auto& j : model_.joints) {
+    for (const auto& sd : j.side) {
+      if (sd.body >= 0) attached[static_cast<size_t>(sd.body)] = true;
+    }
+  }
+  for (const auto& l : model_.loads) attached[static_cast<size_t>(l.body)] = true;
+  full_difference_.assign(static_cast<size_t>(nq_), true);
+  for (size_t b = 0; b < bodies_.size(); ++b) {
+    if (model_.bodies[b].nodal_beam < 0 || attached[b]) continue;
+    for (int k = 0; k < bodies_[b].nq(); ++k) full_difference_[static_cast<size_t>(q_off_[b] + k)] = false;
+  }
+}
+
+Eigen::Matrix<double, 6, 1> MultibodySystem::ElementSlice(const NodalBeamModel& nb, const NodalElement& e,
+                                                          const Eigen::Ref<const Eigen::VectorXd>& x, int base,
+                                                          bool velocity) const {
+  const auto& off = velocity ? v_off_ : q_off_;
+  Eigen::Matrix<double, 6, 1> out;
+  out.head<3>() = x.segment<3>(base + off[static_cast<size_t>(nb.first_body + e.node_a)]);
+  out.tail<3>() = x.segment<3>(base + off[static_cast<size_t>(nb.first_body + e.node_b)]);
+  return out;
+}
+
+void MultibodySystem::AddBeamForces(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> dyn) const {
+  for (const auto& nb : model_.beams) {
+    for (const auto& e : nb.elements) {
+      const Eigen::Matrix<double, 6, 1> f =
+          ElementForce(e, nb.beta_s, ElementSlice(nb, e, y, 0, false), ElementSlice(nb, e, y, nq_, true));
+      dyn.segment<3>(v_off_[static_cast<size_t>(nb.first_body + e.node_a)]) += f.head<3>();
+      dyn.segment<3>(v_off_[static_cast<size_t>(nb.first_body + e.node_b)]) += f.tail<3>();
+    }
+  }
+}
+
+void MultibodySystem::AddBeamMass(Eigen::MatrixXd& M) const {
+  // Velocities interpolated linearly along the element: consistent minus lumped is
+  // (m/6) [-1 1; 1 -1] on each translation and (rho I L / 6) [-1 1; 1 -1] on the rotation. It
+  // does not change the total mass, so gravity stays the lumped one.
+  for (const auto& nb : model_.beams) {
+    if (!nb.consistent_mass) continue;
+    for (const auto& e : nb.elements) {
+      const int a = v_off_[static_cast<size_t>(nb.first_body + e.node_a)];
+      const int b = v_off_[static_cast<size_t>(nb.first_body + e.node_b)];
+      for (int k = 0; k < 3; ++k) {
+        const double w = (k < 2 ? e.mass_kg : e.rotary_kg_m2) / 6.0;
+        M(a + k, a + k) -= w;
+        M(b + k, b + k) -= w;
+        M(a + k, b + k) += w;
+        M(b + k, a + k) += w;
+      }
+    }
+  }
+}
+
+std::vector<int> MultibodySystem::BodiesMovingWith(int b) const {
+  const int beam = model_.bodies[static_cast<size_t>(b)].nodal_beam;
+  if (beam < 0) return {b};
+  const NodalBeamModel& nb = model_.beams[static_cast<size_t>(beam)];
+  std::vector<int> out;
+  for (int i = 0; i < nb.n_nodes(); ++i) out.push_back(nb.first_body + i);
+  return out;
 }
 
 std::vector<bool> MultibodySystem::DifferentialMask() const {
   std::vector<bool> d(static_cast<size_t>(n()), false);
   std::fill(d.begin(), d.begin() + nq_ + nv_, true);
+  // The rotation rates of nodal-beam nodes are fast variables slaved to their elements (rotary
+  // inertia rho I L against stiffness 4 EI / L: 3e7 rad/s in the four-bar links). In IDA's error
+  // test they cost 8800 error-test failures per simulated second at 60 rpm; left out (like the
+  // multipliers) the stress changes by 4e-6 of its range at 1/15 of the time (docs/nodal-beams.md).
+  // The rotations themselves stay in the test.
+  for (size_t b = 0; b < bodies_.size(); ++b) {
+    if (model_.bodies[b].nodal_beam >= 0) d[static_cast<size_t>(nq_ + v_off_[b] + 2)] = false;
+  }
   return d;
 }
 
@@ -71,6 +143,7 @@ Eigen::MatrixXd MultibodySystem::MassMatrix(const std::vector<BodyState>& s) con
   for (size_t b = 0; b < bodies_.size(); ++b) {
     M.block(v_off_[b], v_off_[b], bodies_[b].nv(), bodies_[b].nv()) = bodies_[b].MassMatrix(s[b]);
   }
+  AddBeamMass(M);
   return M;
 }
 
@@ -110,6 +183,7 @@ void MultibodySystem::Residual(double t, const Eigen::Ref<const Eigen::VectorXd>
         yp.segment(q_off_[b], nqb) - bodies_[b].PositionRate(y.segment(q_off_[b], nqb), w.segment(v_off_[b], bodies_[b].nv()));
   }
   r.segment(nq_, nv_) = MassMatrix(s) * yp.segment(nq_, nv_) + c.C.transpose() * lambda - Forces(s, t);
+  AddBeamForces(y, r.segment(nq_, nv_));
   r.segment(nq_ + nv_, nc) = c.C * v + c.phi_t;
   r.segment(nq_ + nv_ + nc, nc) = c.phi;
 }
@@ -123,6 +197,7 @@ void MultibodySystem::Jacobian(double t, double cj, const Eigen::Ref<const Eigen
   // Positions enter nonlinearly everywhere: forward differences of the whole residual, step
   // scaled to the value.
   for (int j = 0; j < nq_; ++j) {
+    if (!full_difference_[static_cast<size_t>(j)]) continue;
     const double h = 1.5e-8 * std::max(std::abs(y[j]), 1.0);
     yy[j] = y[j] + h;
     Residual(t, yy, yp, r1);
@@ -159,6 +234,31 @@ void MultibodySystem::Jacobian(double t, double cj, const Eigen::Ref<const Eigen
           -bodies_[b].PositionRate(y.segment(q_off_[b], nqb), w.segment(v_off_[b], bodies_[b].nv()));
     }
   }
+  // Nodal-beam elements: their forces depend on the coordinates of their two nodes only, so the
+  // columns left out above get element-local differences, and the damping term is exact in v.
+  for (const auto& nb : model_.beams) {
+    for (const auto& e : nb.elements) {
+      const Eigen::Matrix<double, 6, 1> qe = ElementSlice(nb, e, y, 0, false), ve = ElementSlice(nb, e, y, nq_, true);
+      const std::array<int, 2> body = {nb.first_body + e.node_a, nb.first_body + e.node_b};
+      const Eigen::Matrix<double, 6, 1> f0 = ElementForce(e, nb.beta_s, qe, ve);
+      const Eigen::Matrix<double, 6, 6> D = ElementDamping(e, nb.beta_s, qe);
+      for (int k = 0; k < 6; ++k) {
+        const int qcol = q_off_[static_cast<size_t>(body[static_cast<size_t>(k / 3)])] + k % 3;
+        const int vcol = nq_ + v_off_[static_cast<size_t>(body[static_cast<size_t>(k / 3)])] + k % 3;
+        for (int side = 0; side < 2; ++side) {
+          J.block<3, 1>(nq_ + v_off_[static_cast<size_t>(body[static_cast<size_t>(side)])], vcol) += D.block<3, 1>(3 * side, k);
+        }
+        if (full_difference_[static_cast<size_t>(qcol)]) continue;
+        Eigen::Matrix<double, 6, 1> q1 = qe;
+        const double h = 1.5e-8 * std::max(std::abs(qe[k]), 1.0);
+        q1[k] += h;
+        const Eigen::Matrix<double, 6, 1> df = (ElementForce(e, nb.beta_s, q1, ve) - f0) / (q1[k] - qe[k]);
+        for (int side = 0; side < 2; ++side) {
+          J.block<3, 1>(nq_ + v_off_[static_cast<size_t>(body[static_cast<size_t>(side)])], qcol) += df.segment<3>(3 * side);
+        }
+      }
+    }
+  }
   J.topLeftCorner(nq_, nq_).diagonal().array() += cj;
   J.block(nq_, nq_, nv_, nv_) += cj * MassMatrix(s);
 }
@@ -176,6 +276,11 @@ Dynamics MultibodySystem::Solve(double t, const Eigen::Ref<const Eigen::VectorXd
   K.block(nv_, 0, nc, nv_) = c.C;
   Eigen::VectorXd rhs(nv_ + nc);
   rhs.head(nv_) = Forces(d.states, t);
+  {
+    Eigen::VectorXd internal = Eigen::VectorXd::Zero(nv_);
+    AddBeamForces(y, internal);
+    rhs.head(nv_) -= internal;
+  }
   rhs.tail(nc) = -c.c2;
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(K);
   if (!lu.isInvertible()) {
@@ -207,6 +312,15 @@ Eigen::Vector3d MultibodySystem::Energy(const Eigen::Ref<const Eigen::VectorXd>&
     e[1] += bodies_[b].GravityPotential(s[b], model_.gravity_m_s2);
     e[2] += bodies_[b].StrainEnergy(s[b]);
   }
+  for (const auto& nb : model_.beams) {
+    for (const auto& el : nb.elements) e[2] += ElementStrainEnergy(el, ElementSlice(nb, el, y, 0, false));
+  }
+  if (!model_.beams.empty()) {
+    Eigen::MatrixXd dM = Eigen::MatrixXd::Zero(nv_, nv_);
+    AddBeamMass(dM);
+    const auto v = y.segment(nq_, nv_);
+    e[0] += 0.5 * v.dot(dM * v);
+  }
   return e;
 }
 
@@ -227,12 +341,28 @@ double MultibodySystem::ConstraintConditioning(double t, const Eigen::Ref<const 
   return smax > 0 ? smin / smax : 0.0;
 }
 
-std::vector<int> MultibodySystem::RigidColumns() const {
-  std::vector<int> cols;
+Eigen::MatrixXd MultibodySystem::AssemblyBasis(const Eigen::VectorXd& q) const {
+  std::vector<Eigen::VectorXd> cols;
   for (size_t b = 0; b < bodies_.size(); ++b) {
-    for (int k = 0; k < bodies_[b].nv() - bodies_[b].n_modes(); ++k) cols.push_back(v_off_[b] + k);
+    if (model_.bodies[b].nodal_beam >= 0) continue;
+    for (int k = 0; k < bodies_[b].nv() - bodies_[b].n_modes(); ++k) cols.push_back(Eigen::VectorXd::Unit(nv_, v_off_[b] + k));
   }
-  return cols;
+  // A nodal beam (planar) moves as a whole: translations, and a turn about its first node.
+  for (const auto& nb : model_.beams) {
+    const Eigen::Vector2d p0 = q.segment<2>(q_off_[static_cast<size_t>(nb.first_body)]);
+    Eigen::VectorXd tx = Eigen::VectorXd::Zero(nv_), ty = tx, turn = tx;
+    for (int i = 0; i < nb.n_nodes(); ++i) {
+      const auto b = static_cast<size_t>(nb.first_body + i);
+      const Eigen::Vector2d d = q.segment<2>(q_off_[b]) - p0;
+      tx[v_off_[b]] = 1.0;
+      ty[v_off_[b] + 1] = 1.0;
+      turn.segment<3>(v_off_[b]) << -d.y(), d.x(), 1.0;
+    }
+    cols.insert(cols.end(), {tx, ty, turn});
+  }
+  Eigen::MatrixXd G(nv_, static_cast<long>(cols.size()));
+  for (size_t k = 0; k < cols.size(); ++k) G.col(static_cast<long>(k)) = cols[k];
+  return G;
 }
 
 void MultibodySystem::AlignDrivenBodies(double t, Eigen::VectorXd& q) const {
@@ -252,17 +382,19 @@ void MultibodySystem::AlignDrivenBodies(double t, Eigen::VectorXd& q) const {
     double turn = std::remainder(d.motion.Value(t) - constraints_.RelativeAngle(bodies_, s, d.joint, &axis, &point),
                                  2 * M_PI);
     if (!turn_side1) turn = -turn;
-    const BodyState& st = s[static_cast<size_t>(b)];
     const Eigen::Matrix3d R = Eigen::AngleAxisd(turn, axis).toRotationMatrix();
-    const auto& body = bodies_[static_cast<size_t>(b)];
-    Eigen::VectorXd dx = Eigen::VectorXd::Zero(body.nv());
-    dx.head<3>() = R * (st.r - point) + point - st.r;
-    if (body.formulation() == Formulation::kPlanar) {
-      dx[2] = turn * axis.z();
-    } else {
-      dx.segment<3>(3) = st.A.transpose() * axis * turn;
+    for (const int moving : BodiesMovingWith(b)) {
+      const BodyState& st = s[static_cast<size_t>(moving)];
+      const auto& body = bodies_[static_cast<size_t>(moving)];
+      Eigen::VectorXd dx = Eigen::VectorXd::Zero(body.nv());
+      dx.head<3>() = R * (st.r - point) + point - st.r;
+      if (body.formulation() == Formulation::kPlanar) {
+        dx[2] = turn * axis.z();
+      } else {
+        dx.segment<3>(3) = st.A.transpose() * axis * turn;
+      }
+      body.Displace(q.segment(q_off_[static_cast<size_t>(moving)], body.nq()), dx);
     }
-    body.Displace(q.segment(q_off_[static_cast<size_t>(b)], body.nq()), dx);
   }
 }
 
@@ -297,9 +429,7 @@ void MultibodySystem::CheckAssembly(double t, const Eigen::VectorXd& q) const {
 }
 
 void MultibodySystem::Assemble(double t, Eigen::VectorXd& q) const {
-  // The assembly moves the rigid-body coordinates only (modal coordinates stay 0).
-  const std::vector<int> cols = RigidColumns();
-  const auto cidx = Eigen::Map<const Eigen::VectorXi>(cols.data(), static_cast<long>(cols.size()));
+  // The assembly moves the bodies rigidly (modal coordinates stay 0, nodal beams undeformed).
   double scale = 1.0;
   for (const auto& b : model_.bodies) {
     if (b.node_xyz_m.size()) scale = std::max(scale, b.node_xyz_m.cwiseAbs().maxCoeff());
@@ -311,12 +441,25 @@ void MultibodySystem::Assemble(double t, Eigen::VectorXd& q) const {
     y.head(nq_) = q;
     c = Constraints(States(y), t, false);
     if (c.phi.size() == 0 || c.phi.cwiseAbs().maxCoeff() < tol) return;
-    const Eigen::MatrixXd Cr = c.C(Eigen::all, cidx);
-    const Eigen::VectorXd dx_r = Cr.completeOrthogonalDecomposition().solve(-c.phi);
-    Eigen::VectorXd dx = Eigen::VectorXd::Zero(nv_);
-    dx(cidx) = dx_r;
+    const Eigen::MatrixXd G = AssemblyBasis(q);
+    const Eigen::VectorXd dx_r = (c.C * G).completeOrthogonalDecomposition().solve(-c.phi);
+    const Eigen::VectorXd dx = G * dx_r;
     for (size_t b = 0; b < bodies_.size(); ++b) {
+      if (model_.bodies[b].nodal_beam >= 0) continue;
       bodies_[b].Displace(q.segment(q_off_[b], bodies_[b].nq()), dx.segment(v_off_[b], bodies_[b].nv()));
+    }
+    // A nodal beam's step is a finite rigid motion, applied exactly: the linear one of G would
+    // stretch the beam by (turn^2 / 2) times its length.
+    for (size_t k = 0; k < model_.beams.size(); ++k) {
+      const NodalBeamModel& nb = model_.beams[k];
+      const Eigen::Vector3d step = dx_r.segment<3>(dx_r.size() - 3 * static_cast<long>(model_.beams.size() - k));
+      const Eigen::Vector2d p0 = q.segment<2>(q_off_[static_cast<size_t>(nb.first_body)]);
+      const Eigen::Rotation2Dd R(step[2]);
+      for (int i = 0; i < nb.n_nodes(); ++i) {
+        auto qi = q.segment<3>(q_off_[static_cast<size_t>(nb.first_body + i)]);
+        qi.head<2>() = p0 + step.head<2>() + R * (Eigen::Vector2d(qi.head<2>()) - p0);
+        qi[2] += step[2];
+      }
     }
   }
   Eigen::Index worst = 0;
@@ -369,11 +512,8 @@ void MultibodySystem::InitialConditions(double t, Eigen::VectorXd& y, Eigen::Vec
   // (e.g. axial) mode ringing at the first step.
   const ConstraintEval c = Active(all);
   if (c.C.rows() > 0) {
-    const std::vector<int> cols = RigidColumns();
-    const auto cidx = Eigen::Map<const Eigen::VectorXi>(cols.data(), static_cast<long>(cols.size()));
-    const Eigen::MatrixXd Cr = c.C(Eigen::all, cidx);
-    const Eigen::VectorXd dv = Cr.completeOrthogonalDecomposition().solve(-(c.C * v + c.phi_t));
-    v(cidx) += dv;
+    const Eigen::MatrixXd G = AssemblyBasis(q);
+    v += G * (c.C * G).completeOrthogonalDecomposition().solve(-(c.C * v + c.phi_t));
     // A row that only modal velocities can meet (rare): correct those too, rather than start IDA
     // from an inconsistent state.
     const Eigen::VectorXd rest = c.C * v + c.phi_t;

@@ -17,6 +17,7 @@
 #include "sim/floating_body.h"
 #include "sim/joint_constraints.h"
 #include "sim/load_history.h"
+#include "sim/nodal_beam.h"
 
 namespace flexstress::sim {
 
@@ -37,6 +38,8 @@ struct MultibodyModel {
   std::vector<JointModel> joints;
   std::vector<DriverModel> drivers;
   std::vector<AppliedLoad> loads;
+  /// Nodal beams; their nodes are rigid bodies in `bodies` (BodyModel::nodal_beam).
+  std::vector<NodalBeamModel> beams;
   Eigen::Vector3d gravity_m_s2 = Eigen::Vector3d::Zero();
 };
 
@@ -102,8 +105,19 @@ class MultibodySystem {
   void AlignDrivenBodies(double t, Eigen::VectorXd& q) const;
   /// Refuses an assembly on the wrong root of a driver or a turned-over joint frame.
   void CheckAssembly(double t, const Eigen::VectorXd& q) const;
-  /// v-space columns of the rigid-body (non-modal) coordinates.
-  std::vector<int> RigidColumns() const;
+  /// Columns (nv x k) of the motions the assembly and the velocity projection may use: the
+  /// rigid-body coordinates of each floating-frame body (modal coordinates stay 0) and the rigid
+  /// motion of each nodal beam as a whole (so that neither starts deformed), at positions q.
+  Eigen::MatrixXd AssemblyBasis(const Eigen::VectorXd& q) const;
+  /// Bodies that move with body b when the assembly turns it: b, or all nodes of its nodal beam.
+  std::vector<int> BodiesMovingWith(int b) const;
+  /// Coordinates [q_a, q_b] (or velocities) of an element's two nodes.
+  Eigen::Matrix<double, 6, 1> ElementSlice(const NodalBeamModel& nb, const NodalElement& e,
+                                           const Eigen::Ref<const Eigen::VectorXd>& x, int base, bool velocity) const;
+  /// Adds the nodal beams' elastic and damping forces to a residual's dynamics rows (r += f).
+  void AddBeamForces(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> dynamics) const;
+  /// Adds the consistent-mass coupling of the nodal beams (their node bodies carry the lumped part).
+  void AddBeamMass(Eigen::MatrixXd& M) const;
 
   const MultibodyModel& model_;
   Formulation f_;
@@ -112,6 +126,9 @@ class MultibodySystem {
   std::vector<int> q_off_, v_off_;
   int nq_ = 0, nv_ = 0;
   std::vector<int> active_;     ///< independent rows
+  /// q columns whose Jacobian needs differences of the whole residual: all but the nodes of
+  /// nodal beams that carry no joint or load (only their elements see those coordinates).
+  std::vector<bool> full_difference_;
 };
 
 }  // namespace flexstress::sim

@@ -21,7 +21,9 @@ Scene LoadScene(const std::string& path, const std::map<std::string, std::string
     if (peek.GetChoice("kind", {"fixed_body", "multibody"}) == "multibody") {
       ParseMultibodyScene(root, s, modes_overrides, formulation_override);
       std::vector<std::string> names;
-      for (const auto& b : s.multibody.bodies) names.push_back(b.name);
+      for (const auto& b : s.multibody.bodies) {
+        if (b.nodal_beam < 0) names.push_back(b.name);
+      }
       RequireKnownBodies(modes_overrides, names, path);
       return s;
     }

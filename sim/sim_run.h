@@ -17,6 +17,9 @@ struct SimOptions {
   double rtol = 0;           ///< > 0 overrides the scene
   double atol = 0;
   std::string formulation;   ///< "" (scene decides), auto, planar or spatial
+  std::string points_path;   ///< stress points; those on nodal beams are evaluated by sim
+  std::string stress_path;   ///< stress file of the nodal-beam points (method "nodal")
+  std::string stress_csv_path;
   bool quiet = false;
   void Validate() const;
   std::string Describe() const;

@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # Incremental reruns of the beam and four-bar pipelines (make -n after touching one input):
 # stress points -> recover only; a scene -> sim and recover, not fea; a body model -> all that
-# depends on it (and, on the four-bar, not the other link's fea).
+# depends on it (and, on the four-bar, not the other link's fea). The four-bar's nodal-beam
+# reference (4 elements here, for time) has its stress evaluated by sim, so a points edit reruns
+# that sim, and only that one.
 set -euo pipefail
 build=$1
 runs=$(mktemp -d /tmp/flexstress-runs-XXXXXX)
 trap 'rm -rf "$runs"' EXIT
-mk() { make -f Makefile.pipeline --no-print-directory BUILD="$build" RUNS="$runs" QUIET=-q "$@"; }
+mk() { make -f Makefile.pipeline --no-print-directory BUILD="$build" RUNS="$runs" QUIET=-q FOURBAR_NODAL_ELEMENTS=4 "$@"; }
 mk beam > /dev/null
 fail=0
 check() {  # description, make -n output, pattern that must appear, pattern that must not appear
@@ -30,11 +32,13 @@ mk beam fourbar > /dev/null
 out=$(mk -n fourbar)
 [ -z "$(grep -E 'flexstress-(fea|sim|recover)' <<<"$out" || true)" ] || { echo "FAIL: up-to-date four-bar reruns stages"; fail=1; }
 touch pipelines/fourbar/points.toml
-out=$(mk -n fourbar); check "four-bar points edited" "$out" "flexstress-recover" "flexstress-sim\|flexstress-fea"
+out=$(mk -n fourbar); check "four-bar points edited" "$out" "flexstress-recover" "flexstress-fea\|sim --scene pipelines/fourbar\|rigid/scene.toml\|reference/scene.toml\|nogravity/scene.toml"
+check "four-bar points edited" "$out" "flexstress-sim --scene $runs/fourbar/nodal4/scene.toml" ""
 mk fourbar > /dev/null
 touch pipelines/fourbar/scene.toml
 out=$(mk -n fourbar); check "four-bar scene edited (crank speed)" "$out" "flexstress-sim" "flexstress-fea"
 check "four-bar scene edited (crank speed)" "$out" "flexstress-recover" ""
+check "four-bar scene edited (crank speed)" "$out" "nodal4/scene.toml" ""
 mk fourbar > /dev/null
 touch pipelines/fourbar/coupler.toml
 out=$(mk -n fourbar); check "coupler model edited" "$out" "flexstress-fea modes --model pipelines/fourbar/coupler.toml" "follower.toml"

@@ -128,11 +128,11 @@ Eigen::MatrixXd DirectStress(const fea::BeamModel& m, const ModesData& modes, co
   return (G * fea::EndResultants(m, solver.Displacements(F))).transpose();
 }
 
-std::vector<recover::StressPoint> Points(bool spatial) {
-  std::vector<recover::StressPoint> pts;
+std::vector<StressPoint> Points(bool spatial) {
+  std::vector<StressPoint> pts;
   int k = 0;
   for (std::int64_t e : {1, 4, 5, 8}) {
-    recover::StressPoint p;
+    StressPoint p;
     p.name = "p" + std::to_string(k++);
     p.body = "link";
     p.element_id = e;
@@ -145,7 +145,7 @@ std::vector<recover::StressPoint> Points(bool spatial) {
   return pts;
 }
 
-void ExpectSuperpositionEqualsDirect(const Body& b, const BodyTrajectory& traj, std::vector<recover::StressPoint> pts) {
+void ExpectSuperpositionEqualsDirect(const Body& b, const BodyTrajectory& traj, std::vector<StressPoint> pts) {
   const Eigen::MatrixXd G = recover::PointWeights(b.influence, pts, "points");
   const Eigen::MatrixXd mam = recover::Superpose(b.influence, traj, G).mam_Pa;
   const Eigen::MatrixXd direct = DirectStress(b.model, b.modes, traj, G);
@@ -282,9 +282,9 @@ TEST(Identities, AllModesMamEqualsMdm) {
   sim::RunSim(so);
   const InfluenceData inf = ReadInfluenceFile(dir.path("i.h5"));
   const TrajectoryData traj = ReadTrajectoryFile(dir.path("t.h5"));
-  std::vector<recover::StressPoint> pts;
+  std::vector<StressPoint> pts;
   for (std::int64_t e : {1, 3, 4}) {
-    recover::StressPoint p;
+    StressPoint p;
     p.name = "e" + std::to_string(e);
     p.body = "beam";
     p.element_id = e;

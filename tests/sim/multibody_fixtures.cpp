@@ -58,7 +58,11 @@ std::string FourBarSceneToml(const FourBarSpec& s) {
   const char* pose[2] = {"position_m = [0.108, 0, 0]\nangle_deg = 60\n", "position_m = [0.254, 0, 0]\nangle_deg = 100\n"};
   const std::string names[2] = {"coupler", "follower"};
   for (int k = 0; k < 2; ++k) {
-    if (s.flexible) {
+    if (!s.coupler_nodal_model.empty()) {
+      t << "[[bodies]]\nname = \"" << names[k] << "\"\ntype = \"nodal_beam\"\nmodel = \""
+        << (k == 0 ? s.coupler_nodal_model : s.follower_nodal_model) << "\"\ndamping_ratio = " << s.damping_ratio << "\n"
+        << pose[k];
+    } else if (s.flexible) {
       t << "[[bodies]]\nname = \"" << names[k] << "\"\ntype = \"flexible\"\nmodes_file = \""
         << (k == 0 ? s.coupler_modes : s.follower_modes) << "\"\nmodes_used = " << s.modes_used
         << "\ndamping_ratio = " << s.damping_ratio << "\n" << pose[k];

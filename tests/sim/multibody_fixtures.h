@@ -43,6 +43,9 @@ struct FourBarSpec {
   double ground_m = 0.254;           ///< follower pivot x
   double crank_m = 0.1080, follower_m = 0.2794;
   int link_last_node = 21;           ///< node of the coupler and follower at pin C
+  /// Body models of nodal-beam coupler and follower (both given: nodal links, damping_ratio
+  /// applies at each model's first mode).
+  std::string coupler_nodal_model, follower_nodal_model;
   double initial_crank_deg = 0.0;
 };
 std::string FourBarSceneToml(const FourBarSpec& s);

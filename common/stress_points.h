@@ -1,12 +1,12 @@
 // Stress points (TOML, docs/input-formats.md): named fibre locations on beam elements where
-// recover evaluates the normal stress.
+// recover (and sim, for nodal-beam bodies) evaluate the normal stress.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-namespace flexstress::recover {
+namespace flexstress {
 
 struct StressPoint {
   std::string name;
@@ -14,7 +14,7 @@ struct StressPoint {
   std::int64_t element_id = 0;
   double xi = 0;          ///< position along the element, 0 at its first node, 1 at its second
   std::string fibre;      ///< "top", "bottom", "+z", "-z" or "" (explicit y_m, z_m)
-  double y_m = 0;         ///< fibre offset along local y (resolved from `fibre` by recover)
+  double y_m = 0;         ///< fibre offset along local y (resolved from `fibre` and the section)
   double z_m = 0;
   bool explicit_offset = false;
   int line = 0;           ///< line in the points file, for messages
@@ -23,4 +23,4 @@ struct StressPoint {
 /// @throws InputError naming the file, line and key.
 std::vector<StressPoint> LoadStressPoints(const std::string& path);
 
-}  // namespace flexstress::recover
+}  // namespace flexstress

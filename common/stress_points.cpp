@@ -1,12 +1,12 @@
 // Stress point parsing.
-#include "recover/stress_points.h"
+#include "common/stress_points.h"
 
 #include <set>
 
 #include "common/error.h"
 #include "common/toml_table.h"
 
-namespace flexstress::recover {
+namespace flexstress {
 
 std::vector<StressPoint> LoadStressPoints(const std::string& path) {
   TomlTable root = TomlTable::ParseFile(path);
@@ -42,4 +42,4 @@ std::vector<StressPoint> LoadStressPoints(const std::string& path) {
   return points;
 }
 
-}  // namespace flexstress::recover
+}  // namespace flexstress

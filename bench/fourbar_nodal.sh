@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Benchmark of nodal-beam links (issue 4) on the paper's four-bar: coupler and follower as
+# co-rotational beams of 4, 8, 16 and 32 elements, 6 crank cycles at 340 rpm, output every crank
+# degree, the scene's tolerances (rtol 1e-8). Baseline, measured in the same run: the same scene
+# with modal links (2 modes each, the paper's model). Prints the sim wall time, IDA steps, the
+# ratio to the baseline, and the change of the midspan stresses over the steady (6th) cycle
+# between successive refinements, in percent of the stress range.
+# Usage: bench/fourbar_nodal.sh [build-dir]
+set -euo pipefail
+BUILD=${1:-build}
+SIM=$BUILD/bin/flexstress-sim
+PY=${PY:-/usr/bin/python3}
+DIR=$(mktemp -d /tmp/flexstress-bench.XXXXXX)
+trap 'rm -rf "$DIR"' EXIT
+make -s -f Makefile.pipeline runs/fourbar/coupler/modes.h5 runs/fourbar/follower/modes.h5 QUIET=-q > /dev/null
+SCENE=pipelines/fourbar/scene.toml
+MODES="--modes coupler=runs/fourbar/coupler/modes.h5 --modes follower=runs/fourbar/follower/modes.h5"
+
+echo "flexstress-sim nodal-beam four-bar benchmark, $(date -u +%Y-%m-%d), $(nproc) cores, OPENBLAS_CORETYPE=${OPENBLAS_CORETYPE:-unset}"
+echo "scene $SCENE: 6 crank cycles at 340 rpm, 2161 outputs, rtol 1e-8, atol 1e-10"
+seconds() { sed -E 's/.* ([0-9.e+-]+) s; max constraint.*/\1/' <<< "$1"; }
+steps() { sed -E 's/.*: ([0-9]+) steps.*/\1/' <<< "$1"; }
+line=$("$SIM" --scene "$SCENE" $MODES -o "$DIR/modal.h5" 2>&1 | grep 'integrated to')
+base=$(seconds "$line")
+printf '%-22s %10s %8s %10s\n' "links" "sim [s]" "steps" "ratio"
+printf '%-22s %10.3f %8d %10.2f\n' "modal, 2 modes" "$base" "$(steps "$line")" 1
+for n in 4 8 16 32; do
+  "$PY" scripts/fourbar_nodal_inputs.py "$n" "$DIR/n$n"
+  line=$("$SIM" --scene "$DIR/n$n/scene.toml" -o "$DIR/n$n/t.h5" --points "$DIR/n$n/points.toml" \
+         --stress "$DIR/n$n/s.h5" --stress-csv "$DIR/n$n/s.csv" 2>&1 | grep 'integrated to')
+  s=$(seconds "$line")
+  printf '%-22s %10.3f %8d %10.2f\n' "nodal, $n elements" "$s" "$(steps "$line")" "$(awk -v a="$s" -v b="$base" 'BEGIN { print a / b }')"
+done
+"$PY" - "$DIR" <<'EOF'
+import csv, sys
+d = sys.argv[1]
+def steady(n):
+    with open(f"{d}/n{n}/s.csv") as f:
+        rows = list(csv.reader(f))
+    head, data = rows[0], [[float(x) for x in r] for r in rows[1:]]
+    return {h.split("/")[0]: [r[i] for r in data[-361:]] for i, h in enumerate(head) if i > 0}
+prev = None
+print("midspan stress over the steady cycle (MPa) and change from the previous refinement (% of range)")
+for n in (4, 8, 16, 32):
+    s = steady(n)
+    cols = []
+    for p in ("coupler_mid", "follower_mid"):
+        lo, hi = min(s[p]) / 1e6, max(s[p]) / 1e6
+        change = "" if prev is None else " change %6.2f %%" % (100 * max(abs(a - b) for a, b in zip(s[p], prev[p])) / (max(s[p]) - min(s[p])))
+        cols.append(f"{p} {lo:7.2f} .. {hi:6.2f}{change}")
+    print(f"{n:3d} elements: " + "; ".join(cols))
+    prev = s
+EOF
