@@ -50,4 +50,22 @@ for n in (4, 8, 16, 32):
         cols.append(f"{p} {lo:7.2f} .. {hi:6.2f}{change}")
     print(f"{n:3d} elements: " + "; ".join(cols))
     prev = s
+# Against the two references of the four-bar study, when `make -f Makefile.pipeline fourbar` has
+# made them: the linear-elastic limit (8 modes) and the 32-element nodal answer.
+try:
+    with open("runs/fourbar/stress.csv") as f:
+        rows = list(csv.reader(f))
+except OSError:
+    sys.exit(0)
+head, data = rows[0], [[float(x) for x in r] for r in rows[1:]]
+limit = {h.split("/")[0]: [r[i] for r in data[-361:]] for i, h in enumerate(head) if h.endswith("/limit/sxx")}
+top = steady(32)
+print("max |s_N - reference| over the steady cycle, in % of the reference's range")
+for n in (4, 8, 16, 32):
+    s = steady(n)
+    cols = []
+    for p in ("coupler_mid", "follower_mid"):
+        e = [100 * max(abs(a - b) for a, b in zip(s[p], r)) / (max(r) - min(r)) for r in (limit[p], top[p])]
+        cols.append(f"{p} vs limit {e[0]:6.2f} %, vs nodal(32) {e[1]:6.3f} %")
+    print(f"{n:3d} elements: " + "; ".join(cols))
 EOF

@@ -27,27 +27,65 @@ LinkSpec SoftLink() {  // a soft steel link, 1 m, 10 x 5 mm
   return s;
 }
 
-TEST(NodalPendulum, EnergyConservedUndamped) {
+class NodalPendulum : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(NodalPendulum, EnergyConservedUndamped) {
   TempDir dir;
   WriteText(dir.path("soft.toml"), LinkModelToml(SoftLink()));
   WriteText(dir.path("p.toml"),
-            "[scene]\nkind = \"multibody\"\ngravity_m_s2 = [0, -9.81, 0]\n[time]\nt_end_s = 0.6\n"
-            "output_step_s = 0.002\nrtol = 1e-10\natol = 1e-13\n"
-            "[[bodies]]\nname = \"link\"\ntype = \"nodal_beam\"\nmodel = \"soft.toml\"\n"
-            "[[joints]]\nname = \"pin\"\ntype = \"revolute\"\nbody1 = \"ground\"\nbody2 = \"link\"\nnode2 = 1\n");
+            std::string("[scene]\nkind = \"multibody\"\ngravity_m_s2 = [0, -9.81, 0]\n[time]\nt_end_s = 0.5\n"
+                        "output_step_s = 0.002\nrtol = 1e-10\natol = 1e-13\n"
+                        "[[bodies]]\nname = \"link\"\ntype = \"nodal_beam\"\nmodel = \"soft.toml\"\nmass = \"") +
+                GetParam() + "\"\n"
+                "[[joints]]\nname = \"pin\"\ntype = \"revolute\"\nbody1 = \"ground\"\nbody2 = \"link\"\nnode2 = 1\n");
   const sim::MultibodyResult r = SimulateSceneFile(dir.path("p.toml"));
   const Eigen::MatrixXd& e = r.trajectory.energy_J;
   const Eigen::VectorXd E = e.rowwise().sum();
   const double scale = e.col(1).cwiseAbs().maxCoeff();  // m g L / 2 of the swing
   const double strain = e.col(2).maxCoeff();
   const double drift = (E.array() - E[0]).abs().maxCoeff() / scale;
-  std::printf("nodal pendulum: energy drift %.2e of the swing energy, peak strain energy %.2e of it\n", drift,
-              strain / scale);
+  std::printf("nodal pendulum, %s mass: energy drift %.2e of the swing energy, peak strain energy %.2e of it\n",
+              GetParam(), drift, strain / scale);
   EXPECT_GT(strain / scale, 1e-5);  // it really bends
-  EXPECT_LT(drift, 2e-6);  // measured 8e-7 (1 s): BDF's damping of the unresolved high modes
+  EXPECT_LT(drift, 1e-6);  // measured 1.4e-7 lumped, 7e-9 consistent: BDF damps the unresolved high modes
   // The swing: the free end passes below the pin within a quarter period (about 0.4 s).
   const Eigen::MatrixXd& nodes = r.beam_node_states[0];
   EXPECT_LT(nodes.col(3 * 8 + 1).minCoeff(), -0.9);
+}
+INSTANTIATE_TEST_SUITE_P(Mass, NodalPendulum, ::testing::Values("lumped", "consistent"));
+
+TEST(NodalBadInput, RefusalsNameTheItem) {
+  TempDir dir;
+  WriteText(dir.path("soft.toml"), LinkModelToml(SoftLink()));
+  const std::string scene =
+      "[scene]\nkind = \"multibody\"\n[time]\nt_end_s = 0.01\noutput_step_s = 0.005\n"
+      "[[bodies]]\nname = \"link\"\ntype = \"nodal_beam\"\nmodel = \"soft.toml\"\n"
+      "[[joints]]\nname = \"pin\"\ntype = \"revolute\"\nbody1 = \"ground\"\nbody2 = \"link\"\nnode2 = 1\n";
+  struct Case {
+    std::string what, scene, args, message;
+  };
+  const Case cases[] = {
+      {"joint on a node the beam lacks", ReplaceFirst(scene, "node2 = 1", "node2 = 99"), "", "nodal beam 'link' has no node 99"},
+      {"spatial scene", ReplaceFirst(scene, "[time]", "gravity_m_s2 = [0, 0, -9.81]\n[time]"), "",
+       "nodal beam 'link' needs the planar formulation"},
+      {"--modes on a nodal beam", scene, "--modes link=x.h5", "is a nodal beam, which has no modes file"},
+      {"point on a missing element", scene, "--points " + dir.path("pts.toml") + " --stress " + dir.path("s.h5"),
+       "nodal beam 'link' has no element 42"},
+      {"damping without supports", ReplaceFirst(scene, "model = \"soft.toml\"", "model = \"free.toml\"\ndamping_ratio = 0.02"), "",
+       "give damping_omega_rad_s"},
+  };
+  WriteText(dir.path("pts.toml"), "[[points]]\nname = \"p\"\nbody = \"link\"\nelement = 42\nfibre = \"top\"\n");
+  std::string free_model = LinkModelToml(SoftLink());
+  free_model = free_model.substr(0, free_model.find("[[supports]]")) + free_model.substr(free_model.find("[modes]"));
+  WriteText(dir.path("free.toml"), free_model);
+  for (const auto& c : cases) {
+    WriteText(dir.path("s.toml"), c.scene);
+    const CommandResult r = RunTool("flexstress-sim", "--scene " + dir.path("s.toml") + " -o " + dir.path("t.h5") + " -q " + c.args);
+    EXPECT_EQ(r.exit_code, 1) << c.what << ": " << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.what << ": " << r.output;
+    EXPECT_FALSE(FileExists(dir.path("t.h5"))) << c.what;
+    EXPECT_FALSE(FileExists(dir.path("s.h5"))) << c.what;
+  }
 }
 
 // Kane, Ryan & Banerjee (1987): a cantilever (L = 10 m, rho A = 1.2 kg/m, EI = 1.4e4 N m^2,
