@@ -141,12 +141,7 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
   result.axial_peaks.resize(model.beams.size());
   for (const auto& beam : model.beams) result.beam_node_states.emplace_back(n_out, 3 * beam.n_nodes());
   auto record_beams = [&](long k, double t) {
-    auto coords = [&](const NodalBeamModel& beam, const NodalElement& e) {
-      Eigen::Matrix<double, 6, 1> q;
-      q.head<3>() = y.segment<3>(sys.q_offset(beam.first_body + e.node_a));
-      q.tail<3>() = y.segment<3>(sys.q_offset(beam.first_body + e.node_b));
-      return q;
-    };
+    auto coords = [&](const NodalBeamModel& beam, const NodalElement& e) { return sys.ElementSlice(beam, e, y, 0, false); };
     for (size_t p = 0; p < points.size(); ++p) {
       const NodalBeamModel& beam = model.beams[static_cast<size_t>(points[p].beam)];
       const NodalElement& e = beam.elements[static_cast<size_t>(points[p].element)];

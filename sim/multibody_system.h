@@ -90,6 +90,9 @@ class MultibodySystem {
   void JointReaction(const Dynamics& d, int joint, int side, double t, Eigen::Vector3d& force, Eigen::Vector3d& moment) const;
   /// Inertial force and torque vector of an applied load at t.
   void LoadVector(const AppliedLoad& l, const BodyState& s, double t, Eigen::Vector3d& force, Eigen::Vector3d& torque) const;
+  /// Coordinates [q_a, q_b] (velocity: [v_a, v_b]) of an element's two nodes; base: first entry of q or v in x.
+  Eigen::Matrix<double, 6, 1> ElementSlice(const NodalBeamModel& nb, const NodalElement& e,
+                                           const Eigen::Ref<const Eigen::VectorXd>& x, int base, bool velocity) const;
   /// (kinetic, gravity potential, strain) energy in J.
   Eigen::Vector3d Energy(const Eigen::Ref<const Eigen::VectorXd>& y) const;
   /// Smallest / largest singular value of the active constraint Jacobian, and the row that
@@ -111,9 +114,6 @@ class MultibodySystem {
   Eigen::MatrixXd AssemblyBasis(const Eigen::VectorXd& q) const;
   /// Bodies that move with body b when the assembly turns it: b, or all nodes of its nodal beam.
   std::vector<int> BodiesMovingWith(int b) const;
-  /// Coordinates [q_a, q_b] (or velocities) of an element's two nodes.
-  Eigen::Matrix<double, 6, 1> ElementSlice(const NodalBeamModel& nb, const NodalElement& e,
-                                           const Eigen::Ref<const Eigen::VectorXd>& x, int base, bool velocity) const;
   /// Adds the nodal beams' elastic and damping forces to a residual's dynamics rows (r += f).
   void AddBeamForces(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> dynamics) const;
   /// Adds the consistent-mass coupling of the nodal beams (their node bodies carry the lumped part).

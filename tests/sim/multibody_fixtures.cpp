@@ -1,6 +1,7 @@
 // Scene text for the multibody tests.
 #include "tests/sim/multibody_fixtures.h"
 
+#include <cmath>
 #include <sstream>
 
 #include "common/progress.h"
@@ -24,6 +25,19 @@ std::string LinkModelToml(const LinkSpec& s) {
     << "\ndofs = [\"uy\"]\n[modes]\ncount = " << s.modes << "\n"
     << "[influence]\ncase_set = \"planar\"\nload_nodes = [1, " << s.elements + 1 << "]\n";
   return t.str();
+}
+
+LinkSpec SoftLink(int elements) {
+  LinkSpec s;
+  s.name = "soft";
+  s.length_m = 1.0;
+  s.E_Pa = 2.0e11;
+  s.rho_kg_m3 = 7800;
+  s.A_m2 = 0.010 * 0.005;
+  s.Iz_m4 = 0.010 * std::pow(0.005, 3) / 12;
+  s.elements = elements;
+  s.modes = 4;
+  return s;
 }
 
 std::string MakeLinkModes(const TempDir& dir, const LinkSpec& spec) {

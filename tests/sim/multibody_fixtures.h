@@ -22,6 +22,8 @@ struct LinkSpec {
   double end_mass_1_kg = 0, end_mass_2_kg = 0;  ///< point masses at the two pins
 };
 std::string LinkModelToml(const LinkSpec& s);
+/// A soft steel link (1 m, 10 x 5 mm), the flexible and nodal pendulums' body.
+LinkSpec SoftLink(int elements);
 class TempDir;
 /// Writes the link model into `dir` and runs fea modes on it; returns the modes file.
 std::string MakeLinkModes(const TempDir& dir, const LinkSpec& spec);

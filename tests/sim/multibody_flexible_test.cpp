@@ -24,22 +24,10 @@ std::string FlexiblePendulum(const std::string& modes, double zeta, double t_end
          "[[joints]]\nname = \"pin\"\ntype = \"revolute\"\nbody1 = \"ground\"\nbody2 = \"link\"\nnode2 = 1\n";
 }
 
-LinkSpec SoftLink() {
-  LinkSpec s;
-  s.name = "soft";
-  s.length_m = 1.0;
-  s.E_Pa = 2.0e11;
-  s.rho_kg_m3 = 7800;
-  s.A_m2 = 0.010 * 0.005;
-  s.Iz_m4 = 0.010 * std::pow(0.005, 3) / 12;
-  s.elements = 16;
-  s.modes = 4;
-  return s;
-}
 
 TEST(FlexiblePendulum, EnergyConservedUndampedAndDecreasingDamped) {
   TempDir dir;
-  const std::string modes = MakeLinkModes(dir, SoftLink());
+  const std::string modes = MakeLinkModes(dir, SoftLink(16));
   for (double zeta : {0.0, 0.05}) {
     WriteText(dir.path("p.toml"), FlexiblePendulum(modes, zeta, 1.5));
     const sim::MultibodyResult r = SimulateSceneFile(dir.path("p.toml"));
@@ -72,7 +60,7 @@ TEST(FlexiblePendulum, EnergyConservedUndampedAndDecreasingDamped) {
 // here exactly by a matrix exponential from the node sums of the modes file.
 TEST(RotatingBeam, BodyFrameTermsAndModalResponseMatchLinearFFRF) {
   TempDir dir;
-  LinkSpec spec = SoftLink();
+  LinkSpec spec = SoftLink(16);
   spec.name = "beam";
   const std::string modes_path = MakeLinkModes(dir, spec);
   const ModesData md = ReadModesFile(modes_path);

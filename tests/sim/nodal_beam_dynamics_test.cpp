@@ -15,23 +15,12 @@
 namespace flexstress::testing {
 namespace {
 
-LinkSpec SoftLink() {  // a soft steel link, 1 m, 10 x 5 mm
-  LinkSpec s;
-  s.name = "soft";
-  s.length_m = 1.0;
-  s.E_Pa = 2.0e11;
-  s.rho_kg_m3 = 7800;
-  s.A_m2 = 0.010 * 0.005;
-  s.Iz_m4 = 0.010 * std::pow(0.005, 3) / 12;
-  s.elements = 8;
-  return s;
-}
 
 class NodalPendulum : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(NodalPendulum, EnergyConservedUndamped) {
   TempDir dir;
-  WriteText(dir.path("soft.toml"), LinkModelToml(SoftLink()));
+  WriteText(dir.path("soft.toml"), LinkModelToml(SoftLink(8)));
   WriteText(dir.path("p.toml"),
             std::string("[scene]\nkind = \"multibody\"\ngravity_m_s2 = [0, -9.81, 0]\n[time]\nt_end_s = 0.5\n"
                         "output_step_s = 0.002\nrtol = 1e-10\natol = 1e-13\n"
@@ -56,7 +45,7 @@ INSTANTIATE_TEST_SUITE_P(Mass, NodalPendulum, ::testing::Values("lumped", "consi
 
 TEST(NodalBadInput, RefusalsNameTheItem) {
   TempDir dir;
-  WriteText(dir.path("soft.toml"), LinkModelToml(SoftLink()));
+  WriteText(dir.path("soft.toml"), LinkModelToml(SoftLink(8)));
   const std::string scene =
       "[scene]\nkind = \"multibody\"\n[time]\nt_end_s = 0.01\noutput_step_s = 0.005\n"
       "[[bodies]]\nname = \"link\"\ntype = \"nodal_beam\"\nmodel = \"soft.toml\"\n"
@@ -75,7 +64,7 @@ TEST(NodalBadInput, RefusalsNameTheItem) {
        "give damping_omega_rad_s"},
   };
   WriteText(dir.path("pts.toml"), "[[points]]\nname = \"p\"\nbody = \"link\"\nelement = 42\nfibre = \"top\"\n");
-  std::string free_model = LinkModelToml(SoftLink());
+  std::string free_model = LinkModelToml(SoftLink(8));
   free_model = free_model.substr(0, free_model.find("[[supports]]")) + free_model.substr(free_model.find("[modes]"));
   WriteText(dir.path("free.toml"), free_model);
   for (const auto& c : cases) {
