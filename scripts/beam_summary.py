@@ -33,8 +33,10 @@ def main():
         lines.append(f"{case:<16}{peak / 1e6:>16.3f}{err_mdm:>12.2e}{err_mam:>12.2e}{err_mdm / err_mam:>9.1f}x")
         series[case] = (s["t_s"], exact, mdm, mam)
     text = "\n".join(lines) + "\n"
-    with open(os.path.join(run_dir, "summary.txt"), "w") as f:
+    summary = os.path.join(run_dir, "summary.txt")
+    with open(summary + ".partial", "w") as f:  # renamed when complete: no half-written summary
         f.write(text)
+    os.replace(summary + ".partial", summary)
     try:
         import matplotlib
         matplotlib.use("Agg")

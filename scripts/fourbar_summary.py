@@ -132,8 +132,10 @@ def main():
             pass
     lines += ["", "Trade study and speed sweep: docs/fourbar-study.md (make -f Makefile.pipeline fourbar-trade)."]
     text = "\n".join(lines) + "\n"
-    with open(os.path.join(run_dir, "summary.txt"), "w") as f:
+    summary = os.path.join(run_dir, "summary.txt")
+    with open(summary + ".partial", "w") as f:  # renamed when complete: no half-written summary
         f.write(text)
+    os.replace(summary + ".partial", summary)
     try:
         import matplotlib
         matplotlib.use("Agg")
