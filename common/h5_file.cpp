@@ -14,6 +14,22 @@ namespace {
 
 using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+// Rows of a block of about 1 MiB (at least one row): the unit of blocked matrix reads and writes.
+long RowsPerBlock(long cols) { return std::max<long>(1, (1L << 17) / std::max<long>(cols, 1)); }
+
+// The memory space of an (n x cols) row-major block.
+hid_t RowBlockSpace(long n, long cols) {
+  hsize_t dims[2] = {static_cast<hsize_t>(n), static_cast<hsize_t>(cols)};
+  return H5Screate_simple(2, dims, nullptr);
+}
+
+// Selects rows [r0, r0 + n) of a file space (of rank 1 too: HDF5 then reads only start[0], count[0]).
+void SelectRows(hid_t space, long r0, long n, long cols) {
+  hsize_t start[2] = {static_cast<hsize_t>(r0), 0};
+  hsize_t count[2] = {static_cast<hsize_t>(n), static_cast<hsize_t>(cols)};
+  H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr);
+}
+
 void SilenceHdf5() {
   static bool done = false;
   if (!done) {
@@ -76,13 +92,15 @@ void H5Writer::Group(const std::string& path) {
   if (!g.ok()) throw InputError(path_ + ": cannot create group '" + path + "'");
 }
 
-void H5Writer::Matrix(const std::string& path, const Eigen::Ref<const Eigen::MatrixXd>& m, const std::string& unit) {
-  const RowMajor rm = m;
+void H5Writer::Matrix(const std::string& path, const Eigen::Ref<const Eigen::MatrixXd>& m, const std::string& unit,
+                      Compression compression) {
   hsize_t dims[2] = {static_cast<hsize_t>(m.rows()), static_cast<hsize_t>(m.cols())};
   Handle space(H5Screate_simple(2, dims, nullptr), H5Sclose);
   Handle plist(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-  // Large time series are chunked by blocks of rows so readers can stream them.
-  if (m.size() > 65536 && m.rows() > 0 && m.cols() > 0) {
+  // Large time series are chunked by blocks of rows so readers can stream them, and compressed
+  // (their constant columns shrink to nothing). Influence matrices are dense doubles that deflate
+  // shrinks by 6 % at a third of the write time (bench/solid_modes.sh): they are stored plain.
+  if (compression == Compression::kDeflate && m.size() > 65536 && m.rows() > 0 && m.cols() > 0) {
     hsize_t chunk[2] = {std::min<hsize_t>(dims[0], std::max<hsize_t>(1, 65536 / dims[1])), dims[1]};
     Check(H5Pset_chunk(plist.get(), 2, chunk), path_, "setting chunks of '" + path + "'");
     Check(H5Pset_deflate(plist.get(), 1), path_, "setting compression of '" + path + "'");
@@ -90,8 +108,17 @@ void H5Writer::Matrix(const std::string& path, const Eigen::Ref<const Eigen::Mat
   Handle ds(H5Dcreate2(file_, path.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, plist.get(), H5P_DEFAULT),
             H5Dclose);
   if (!ds.ok()) throw InputError(path_ + ": cannot create dataset '" + path + "'");
-  if (m.size() > 0) Check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, rm.data()), path_,
-                          "writing '" + path + "'");
+  // Row blocks through one small row-major buffer: a large matrix is never copied whole.
+  const long block_rows = RowsPerBlock(m.cols());
+  RowMajor buffer(std::min<long>(m.rows(), block_rows), m.cols());
+  for (long r0 = 0; r0 < m.rows() && m.cols() > 0; r0 += block_rows) {
+    const long n = std::min<long>(block_rows, m.rows() - r0);
+    buffer.topRows(n) = m.middleRows(r0, n);
+    Handle memory(RowBlockSpace(n, m.cols()), H5Sclose);
+    SelectRows(space.get(), r0, n, m.cols());
+    Check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, memory.get(), space.get(), H5P_DEFAULT, buffer.data()), path_,
+          "writing '" + path + "'");
+  }
   if (!unit.empty()) Attr(path, "unit", unit);
 }
 
@@ -209,15 +236,22 @@ Eigen::MatrixXd H5Reader::Matrix(const std::string& path, long rows, long cols) 
         << (cols >= 0 ? std::to_string(cols) : "any") << "), got (" << r << " x " << c << ")";
     Fail(path, out.str());
   }
-  RowMajor m(r, c);
-  if (m.size() > 0 && H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, m.data()) < 0) {
-    Fail(path, "cannot read as double");
-  }
-  for (long k = 0; k < m.size(); ++k) {
-    if (!std::isfinite(m.data()[k])) {
-      Fail(path, "non-finite value at row " + std::to_string(k / std::max(c, 1L)) + ", column " +
-                     std::to_string(k % std::max(c, 1L)));
+  Eigen::MatrixXd m(r, c);
+  const long block_rows = RowsPerBlock(c);
+  RowMajor buffer(std::min<long>(r, block_rows), c);
+  for (long r0 = 0; r0 < r && c > 0; r0 += block_rows) {
+    const long n = std::min<long>(block_rows, r - r0);
+    Handle memory(RowBlockSpace(n, c), H5Sclose);
+    SelectRows(space.get(), r0, n, c);
+    if (H5Dread(ds.get(), H5T_NATIVE_DOUBLE, memory.get(), space.get(), H5P_DEFAULT, buffer.data()) < 0) {
+      Fail(path, "cannot read as double");
     }
+    for (long k = 0; k < n * c; ++k) {
+      if (!std::isfinite(buffer.data()[k])) {
+        Fail(path, "non-finite value at row " + std::to_string(r0 + k / c) + ", column " + std::to_string(k % c));
+      }
+    }
+    m.middleRows(r0, n) = buffer.topRows(n);
   }
   return m;
 }

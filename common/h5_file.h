@@ -21,8 +21,11 @@ class H5Writer {
 
   /// Creates group `path` (parents must exist).
   void Group(const std::string& path);
-  /// (rows x cols) dataset with a `unit` attribute (empty: none). Chunked and compressed when large.
-  void Matrix(const std::string& path, const Eigen::Ref<const Eigen::MatrixXd>& m, const std::string& unit);
+  enum class Compression { kDeflate, kNone };
+  /// (rows x cols) dataset with a `unit` attribute (empty: none). kDeflate: chunked and compressed
+  /// when large (time series); kNone: contiguous (dense coefficient matrices).
+  void Matrix(const std::string& path, const Eigen::Ref<const Eigen::MatrixXd>& m, const std::string& unit,
+              Compression compression = Compression::kDeflate);
   void Vector(const std::string& path, const Eigen::Ref<const Eigen::VectorXd>& v, const std::string& unit);
   void Ints(const std::string& path, const std::vector<std::int64_t>& v);
   void Strings(const std::string& path, const std::vector<std::string>& v);

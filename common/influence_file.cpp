@@ -9,6 +9,10 @@
 
 namespace flexstress {
 
+namespace {
+constexpr auto kPlain = H5Writer::Compression::kNone;
+}  // namespace
+
 void WriteInfluenceFile(const std::string& path, const InfluenceData& d, const Provenance& p) {
   AtomicOutput out(path);
   {
@@ -26,10 +30,10 @@ void WriteInfluenceFile(const std::string& path, const InfluenceData& d, const P
       w.Group("/solid");
       w.Attr("/solid", "extrapolation", s.extrapolation);
       WriteSolidMeshTable(w, "/solid", s.mesh);
-      w.Matrix("/solid/case_node_stress", s.case_node_stress, "Pa per unit case coefficient");
+      w.Matrix("/solid/case_node_stress", s.case_node_stress, "Pa per unit case coefficient", kPlain);
       w.Attr("/solid/case_node_stress", "rows", "node*6 + component, components xx, yy, zz, xy, yz, zx");
-      w.Matrix("/solid/modal_node_stress", s.modal_node_stress, "Pa per unit modal coordinate");
-      w.Matrix("/solid/case_displacements", s.case_displacements, "m (rad) per unit case coefficient");
+      w.Matrix("/solid/modal_node_stress", s.modal_node_stress, "Pa per unit modal coordinate", kPlain);
+      w.Matrix("/solid/case_displacements", s.case_displacements, "m (rad) per unit case coefficient", kPlain);
       w.Attr("/solid/case_displacements", "rows", "node*3 + (ux, uy, uz), then 3 n_nodes + interface*6 + (ux..rz)");
       w.Ints("/solid/interface_ids", s.interface_ids);
     } else {

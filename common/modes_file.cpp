@@ -94,12 +94,13 @@ void WriteModesFile(const std::string& path, const ModesData& d, const Provenanc
     w.Matrix("/node_xyz_m", d.node_xyz_m, "m");
     w.Vector("/node_mass_kg", d.node_mass_kg, "kg");
     w.Vector("/omega_rad_s", d.omega_rad_s, "rad/s");
-    w.Matrix("/shapes", d.shapes, "1/sqrt(kg) (translations m, rotations rad, per unit modal coordinate)");
+    w.Matrix("/shapes", d.shapes, "1/sqrt(kg) (translations m, rotations rad, per unit modal coordinate)",
+             H5Writer::Compression::kNone);
     if (d.effective_mass.size() > 0) {
       w.Matrix("/effective_mass", d.effective_mass, "kg (translations x, y, z), kg m^2 (rotations about the body axes)");
     }
     if (d.modal_node_stress.size() > 0) {
-      w.Matrix("/modal_node_stress", d.modal_node_stress, "Pa per unit modal coordinate");
+      w.Matrix("/modal_node_stress", d.modal_node_stress, "Pa per unit modal coordinate", H5Writer::Compression::kNone);
       w.Attr("/modal_node_stress", "rows", "node*6 + component, components xx, yy, zz, xy, yz, zx");
     }
     const ModesInterfaces& it = d.interfaces;

@@ -31,6 +31,22 @@ double Seconds(std::chrono::steady_clock::time_point t0) {
 
 std::string Fmt(double v) { return FormatNumber(v); }
 
+// Seconds since the previous call (the first: since construction), for the phases of a run.
+class Lap {
+ public:
+  double operator()() {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return s;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+std::string InSeconds(double s) { return " in " + FormatNumber(s, "%.2f") + " s"; }
+
 std::string DescribeOverrides(const std::vector<std::string>& overrides) {
   std::string s;
   for (const auto& o : overrides) s += "set = " + o + "\n";
@@ -62,6 +78,9 @@ SummaryRecord ModesSummary::Record() const {
           {"factor_nonzeros", Fmt(factor_nonzeros)},
           {"mass_kg", Fmt(mass_kg)},
           {"peak_memory_MiB", Fmt(peak_memory_MiB)},
+          {"assembly_seconds", Fmt(assembly_seconds)},
+          {"eigen_seconds", Fmt(eigen_seconds)},
+          {"stress_seconds", Fmt(stress_seconds)},
           {"seconds", Fmt(seconds)}};
 }
 
@@ -81,10 +100,14 @@ ModesSummary RunModes(const ModesOptions& options) {
     progress.Line("interface '" + it.name + "' (node " + std::to_string(it.id) + "): " + fem::CouplingName(it.coupling) +
                   " coupling to the " + std::to_string(it.nodes.size()) + " nodes of set '" + it.set + "'");
   }
+  ModesSummary s;
+  Lap lap;
   const fem::SparseMatrix K = fem::AssembleStiffness(model), M = fem::AssembleMass(model);
-  progress.Line("assembled K (" + std::to_string(K.nonZeros()) + " non-zeros) and M; solving for " + std::to_string(n_modes) +
-                " modes");
+  s.assembly_seconds = lap();
+  progress.Line("assembled K (" + std::to_string(K.nonZeros()) + " non-zeros) and M" + InSeconds(s.assembly_seconds) +
+                "; solving for " + std::to_string(n_modes) + " modes");
   const fem::ModalResult modes = fem::ComputeModes(model, map, K, M, n_modes);
+  s.eigen_seconds = lap();
 
   ModesData d;
   d.body = model.name;
@@ -115,8 +138,7 @@ ModesSummary RunModes(const ModesOptions& options) {
   }
   d.fingerprint = ModalFingerprint(d);
   d.stiffening = ComputeStiffening(model, d);
-
-  ModesSummary s;
+  s.stress_seconds = lap();
   s.n_dofs = model.n_dofs();
   s.n_free = map.n_free();
   s.n_modes = n_modes;
@@ -129,7 +151,7 @@ ModesSummary RunModes(const ModesOptions& options) {
   s.peak_memory_MiB = PeakMemoryMiB();
   std::string freqs;
   for (int i = 0; i < n_modes; ++i) freqs += (i ? ", " : "") + Fmt(modes.omega_rad_s[i] / (2 * M_PI));
-  progress.Line(std::to_string(n_modes) + " modes (" + modes.solver + "), f [Hz] = " + freqs);
+  progress.Line(std::to_string(n_modes) + " modes (" + modes.solver + ")" + InSeconds(s.eigen_seconds) + ", f [Hz] = " + freqs);
   if (modes.effective_mass.size() > 0 && !model.free_modes) {
     std::string eff;
     for (int dir = 0; dir < std::min<int>(3, static_cast<int>(modes.effective_mass.cols())); ++dir) {
@@ -164,6 +186,10 @@ SummaryRecord InfluenceSummary::Record() const {
           {"n_cases", std::to_string(n_cases)},
           {"n_elements", std::to_string(n_elements)},
           {"n_stiffened_basis", std::to_string(n_stiffened_basis)},
+          {"n_free_dofs", std::to_string(n_free_dofs)},
+          {"peak_memory_MiB", Fmt(peak_memory_MiB)},
+          {"solve_seconds", Fmt(solve_seconds)},
+          {"stress_seconds", Fmt(stress_seconds)},
           {"seconds", Fmt(seconds)}};
 }
 
@@ -186,13 +212,17 @@ InfluenceSummary RunInfluence(const InfluenceOptions& options) {
                 std::to_string(cases.size()) + " static cases (" + std::to_string(modes.n_modes()) + " modes, " +
                 std::to_string(spec.load_nodes.size()) + " load nodes)");
 
+  InfluenceSummary s;
+  Lap lap;
   std::string support_text;
   const fem::StaticSolver solver(model, fem::StaticCaseSupports(model, &support_text));
   progress.Line("static support: " + support_text);
   const Eigen::MatrixXd F = CaseLoadVectors(model, modes.node_mass_kg, modes, cases);
   const Eigen::MatrixXd U = solver.Displacements(F);
+  s.solve_seconds = lap();
+  s.n_free_dofs = solver.dof_map().n_free();
   progress.Line("solved " + std::to_string(cases.size()) + " cases with one factorisation (" +
-                std::to_string(solver.dof_map().n_free()) + " free dofs)");
+                std::to_string(s.n_free_dofs) + " free dofs)" + InSeconds(s.solve_seconds));
 
   InfluenceData d;
   d.body = model.name;
@@ -210,8 +240,10 @@ InfluenceSummary RunInfluence(const InfluenceOptions& options) {
     so.modal_node_stress = fem::NodalStress(so.mesh, modes.shapes, kind);
     so.case_displacements = U;
     so.interface_ids = modes.interfaces.ids;
+    s.stress_seconds = lap();
     progress.Line("nodal stresses of " + std::to_string(cases.size()) + " cases and " + std::to_string(modes.n_modes()) +
-                  " modes at " + std::to_string(model.n_nodes()) + " nodes (" + so.extrapolation + " extrapolation)");
+                  " modes at " + std::to_string(model.n_nodes()) + " nodes (" + so.extrapolation + " extrapolation)" +
+                  InSeconds(s.stress_seconds));
   } else {
     d.elements.ids = model.mesh.ElementIds();
     const int n_el = model.mesh.n_elements();
@@ -237,11 +269,12 @@ InfluenceSummary RunInfluence(const InfluenceOptions& options) {
                   " candidates (cut at " + FormatNumber(d.stiffened.tolerance, "%.0e") + " of the largest singular value)");
   }
 
-  InfluenceSummary s;
+  s.stress_seconds += lap();
   s.n_cases = static_cast<int>(cases.size());
   s.n_elements = model.mesh.n_elements();
   s.case_set = CaseSetName(spec.case_set);
   s.n_stiffened_basis = d.stiffened.size();
+  s.peak_memory_MiB = PeakMemoryMiB();
   s.seconds = Seconds(t0);
   const SummaryRecord record = s.Record();
   WriteInfluenceFile(options.output_path, d, {"flexstress-fea influence", options.Describe(), record});

@@ -33,7 +33,10 @@ struct ModesSummary {
   double factor_nonzeros = 0;  ///< sparse solver: nonzeros of the Cholesky factor
   double mass_kg = 0;
   double peak_memory_MiB = 0;
-  double seconds = 0;
+  double assembly_seconds = 0;  ///< K and M
+  double eigen_seconds = 0;     ///< reduction to the free dofs, factorisation, eigen iterations
+  double stress_seconds = 0;    ///< modal stresses at the nodes (solids)
+  double seconds = 0;           ///< all but writing the file
   SummaryRecord Record() const;
 };
 
@@ -54,7 +57,11 @@ struct InfluenceSummary {
   int n_elements = 0;
   int n_stiffened_basis = 0;  ///< size of the stiffened recovery's Ritz basis (0: no axial force)
   std::string case_set;
-  double seconds = 0;
+  int n_free_dofs = 0;
+  double peak_memory_MiB = 0;
+  double solve_seconds = 0;   ///< assembly, factorisation and the solve of all cases
+  double stress_seconds = 0;  ///< stresses (solids: at the nodes) and reactions
+  double seconds = 0;         ///< all but writing the file
   SummaryRecord Record() const;
 };
 

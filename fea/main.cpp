@@ -60,5 +60,6 @@ int DoMain(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  flexstress::RequestHugePages(argv);
   return flexstress::GuardedMain("flexstress-fea", [&] { return DoMain(argc, argv); });
 }

@@ -2,6 +2,7 @@
 #include "fem/assembly.h"
 
 #include <algorithm>
+#include <utility>
 
 #include "fem/element_kind.h"
 
@@ -41,16 +42,20 @@ class BlockAssembler {
       for (int d = 0; d < dpn_; ++d) outer_[static_cast<size_t>(b * dpn_ + d + 1)] = static_cast<int>(adj_[static_cast<size_t>(b)].size()) * dpn_;
     }
     for (long c = 0; c < n; ++c) outer_[static_cast<size_t>(c + 1)] += outer_[static_cast<size_t>(c)];
-    inner_.resize(static_cast<size_t>(outer_.back()));
-    values_.assign(inner_.size(), 0.0);
+    // The result is filled in place: no second copy of a matrix that is ~100 MB for 300k dofs.
+    A_.resize(n, n);
+    A_.resizeNonZeros(outer_.back());
+    std::copy(outer_.begin(), outer_.end(), A_.outerIndexPtr());
+    int* inner = A_.innerIndexPtr();
     for (int b = 0; b < m.n_nodes(); ++b) {
       for (int d = 0; d < dpn_; ++d) {
         int k = outer_[static_cast<size_t>(b * dpn_ + d)];
         for (int a : adj_[static_cast<size_t>(b)]) {
-          for (int da = 0; da < dpn_; ++da) inner_[static_cast<size_t>(k++)] = a * dpn_ + da;
+          for (int da = 0; da < dpn_; ++da) inner[k++] = a * dpn_ + da;
         }
       }
     }
+    std::fill(A_.valuePtr(), A_.valuePtr() + A_.nonZeros(), 0.0);
   }
 
   void Add(int e, const Eigen::MatrixXd& ke) {
@@ -60,7 +65,7 @@ class BlockAssembler {
       for (size_t i = 0; i < nodes.size(); ++i) {
         const int pos = static_cast<int>(std::lower_bound(list.begin(), list.end(), nodes[i]) - list.begin());
         for (int db = 0; db < dpn_; ++db) {
-          double* column = values_.data() + outer_[static_cast<size_t>(nodes[j] * dpn_ + db)] + pos * dpn_;
+          double* column = A_.valuePtr() + outer_[static_cast<size_t>(nodes[j] * dpn_ + db)] + pos * dpn_;
           for (int da = 0; da < dpn_; ++da) column[da] += ke(static_cast<long>(i) * dpn_ + da, static_cast<long>(j) * dpn_ + db);
         }
       }
@@ -68,19 +73,16 @@ class BlockAssembler {
   }
 
   SparseMatrix Finish() {
-    const long n = m_.n_dofs();
-    SparseMatrix A = Eigen::Map<const SparseMatrix>(n, n, static_cast<long>(values_.size()), outer_.data(), inner_.data(),
-                                                    values_.data());
-    A.prune(0.0);  // frames: exact zeros of the element blocks stay out of the pattern
-    return A;
+    A_.prune(0.0);  // frames: exact zeros of the element blocks stay out of the pattern (in place)
+    return std::move(A_);
   }
 
  private:
   const BodyModel& m_;
   int dpn_;
   std::vector<std::vector<int>> adj_;
-  std::vector<int> outer_, inner_;
-  std::vector<double> values_;
+  std::vector<int> outer_;
+  SparseMatrix A_;
 };
 
 }  // namespace

@@ -3,7 +3,7 @@
 
 #include <cholmod.h>
 
-#include <cstring>
+#include <cstdint>
 
 #include "common/error.h"
 
@@ -12,8 +12,11 @@ namespace flexstress::fem {
 struct CholmodSolver::Impl {
   cholmod_common common;
   cholmod_factor* factor = nullptr;
-  cholmod_sparse* matrix = nullptr;
-  std::vector<int> pattern_outer, pattern_inner;
+  std::uint64_t pattern_hash = 0;  // of the analysed pattern (n, nonzeros, column pointers, rows)
+  // Solve's workspaces, kept between calls of the same shape (the Lanczos iterations).
+  cholmod_dense* x = nullptr;
+  cholmod_dense* y = nullptr;
+  cholmod_dense* e = nullptr;
   Impl() {
     cholmod_start(&common);
     common.print = 0;
@@ -21,41 +24,68 @@ struct CholmodSolver::Impl {
   }
   ~Impl() {
     if (factor) cholmod_free_factor(&factor, &common);
-    if (matrix) cholmod_free_sparse(&matrix, &common);
+    for (cholmod_dense** d : {&x, &y, &e}) {
+      if (*d) cholmod_free_dense(d, &common);
+    }
     cholmod_finish(&common);
   }
 };
 
+namespace {
+
+// FNV-1a over the pattern: a changed pattern (another support set) needs a new analysis.
+std::uint64_t PatternHash(const Eigen::SparseMatrix<double>& A) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](std::uint64_t v) {
+    h ^= v;
+    h *= 1099511628211ull;
+  };
+  mix(static_cast<std::uint64_t>(A.rows()));
+  mix(static_cast<std::uint64_t>(A.nonZeros()));
+  for (long k = 0; k <= A.outerSize(); ++k) mix(static_cast<std::uint64_t>(A.outerIndexPtr()[k]));
+  for (long k = 0; k < A.nonZeros(); ++k) mix(static_cast<std::uint64_t>(A.innerIndexPtr()[k]));
+  return h;
+}
+
+}  // namespace
+
 CholmodSolver::CholmodSolver(std::string what) : impl_(std::make_unique<Impl>()), what_(std::move(what)) {}
 CholmodSolver::~CholmodSolver() = default;
 
-void CholmodSolver::Factorize(const Eigen::SparseMatrix<double>& A) {
-  if (A.rows() != A.cols()) throw NumericalError(what_ + ": matrix is not square");
-  n_ = static_cast<int>(A.rows());
+void CholmodSolver::Factorize(const Eigen::SparseMatrix<double>& A_in) {
+  if (A_in.rows() != A_in.cols()) throw NumericalError(what_ + ": matrix is not square");
+  n_ = static_cast<int>(A_in.rows());
   if (n_ == 0) throw NumericalError(what_ + ": no free degrees of freedom (everything is supported)");
-  // Lower triangle in compressed column form.
-  Eigen::SparseMatrix<double> L = A.triangularView<Eigen::Lower>();
-  L.makeCompressed();
-  const std::vector<int> outer(L.outerIndexPtr(), L.outerIndexPtr() + n_ + 1);
-  const std::vector<int> inner(L.innerIndexPtr(), L.innerIndexPtr() + L.nonZeros());
-  const bool same_pattern = impl_->factor != nullptr && outer == impl_->pattern_outer && inner == impl_->pattern_inner;
+  Eigen::SparseMatrix<double> compressed;
+  if (!A_in.isCompressed()) {
+    compressed = A_in;
+    compressed.makeCompressed();
+  }
+  const Eigen::SparseMatrix<double>& A = A_in.isCompressed() ? A_in : compressed;
+  // CHOLMOD reads A in place: stype -1 uses the lower triangle and ignores the upper (no copy).
+  cholmod_sparse view{};
+  view.nrow = view.ncol = static_cast<size_t>(n_);
+  view.nzmax = static_cast<size_t>(A.nonZeros());
+  view.p = const_cast<int*>(A.outerIndexPtr());
+  view.i = const_cast<int*>(A.innerIndexPtr());
+  view.x = const_cast<double*>(A.valuePtr());
+  view.stype = -1;
+  view.itype = CHOLMOD_INT;
+  view.xtype = CHOLMOD_REAL;
+  view.dtype = CHOLMOD_DOUBLE;
+  view.sorted = 1;
+  view.packed = 1;
   cholmod_common* c = &impl_->common;
-  if (impl_->matrix) cholmod_free_sparse(&impl_->matrix, c);
-  impl_->matrix = cholmod_allocate_sparse(n_, n_, L.nonZeros(), 1, 1, -1, CHOLMOD_REAL, c);
-  if (!impl_->matrix) throw NumericalError(what_ + ": CHOLMOD could not allocate the matrix");
-  std::memcpy(impl_->matrix->p, outer.data(), sizeof(int) * outer.size());
-  std::memcpy(impl_->matrix->i, inner.data(), sizeof(int) * inner.size());
-  std::memcpy(impl_->matrix->x, L.valuePtr(), sizeof(double) * static_cast<size_t>(L.nonZeros()));
-  if (!same_pattern) {
+  const std::uint64_t hash = PatternHash(A);
+  if (!impl_->factor || hash != impl_->pattern_hash) {
     if (impl_->factor) cholmod_free_factor(&impl_->factor, c);
-    impl_->factor = cholmod_analyze(impl_->matrix, c);
+    impl_->factor = cholmod_analyze(&view, c);
     if (!impl_->factor || c->status < CHOLMOD_OK) {
       throw NumericalError(what_ + ": CHOLMOD analysis failed (status " + std::to_string(c->status) + ")");
     }
-    impl_->pattern_outer = outer;
-    impl_->pattern_inner = inner;
+    impl_->pattern_hash = hash;
   }
-  const int ok = cholmod_factorize(impl_->matrix, impl_->factor, c);
+  const int ok = cholmod_factorize(&view, impl_->factor, c);
   if (!ok || c->status == CHOLMOD_NOT_POSDEF || impl_->factor->minor < static_cast<size_t>(n_)) {
     throw NumericalError(what_ + ": matrix is not positive definite (fails at free dof " +
                          std::to_string(impl_->factor->minor) +
@@ -75,21 +105,28 @@ Eigen::MatrixXd CholmodSolver::Solve(const Eigen::Ref<const Eigen::MatrixXd>& B)
     throw NumericalError(what_ + ": right-hand side has " + std::to_string(B.rows()) + " rows, expected " +
                          std::to_string(n_));
   }
+  if (B.cols() == 0) return Eigen::MatrixXd(n_, 0);
   cholmod_common* c = &impl_->common;
-  Eigen::MatrixXd Bc = B;
-  cholmod_dense b;
+  // CHOLMOD reads B in place (it does not write it) and solves into workspaces it keeps.
+  cholmod_dense b{};
   b.nrow = static_cast<size_t>(n_);
   b.ncol = static_cast<size_t>(B.cols());
-  b.nzmax = b.nrow * b.ncol;
-  b.d = b.nrow;
-  b.x = Bc.data();
-  b.z = nullptr;
+  b.d = static_cast<size_t>(B.cols() > 1 ? B.outerStride() : n_);
+  b.nzmax = b.d * b.ncol;
+  b.x = const_cast<double*>(B.data());
   b.xtype = CHOLMOD_REAL;
   b.dtype = CHOLMOD_DOUBLE;
-  cholmod_dense* x = cholmod_solve(CHOLMOD_A, impl_->factor, &b, c);
-  if (!x || c->status < CHOLMOD_OK) throw NumericalError(what_ + ": CHOLMOD solve failed");
-  Eigen::MatrixXd X = Eigen::Map<Eigen::MatrixXd>(static_cast<double*>(x->x), n_, B.cols());
-  cholmod_free_dense(&x, c);
+  if (!cholmod_solve2(CHOLMOD_A, impl_->factor, &b, nullptr, &impl_->x, nullptr, &impl_->y, &impl_->e, c) ||
+      c->status < CHOLMOD_OK) {
+    throw NumericalError(what_ + ": CHOLMOD solve failed");
+  }
+  Eigen::MatrixXd X = Eigen::Map<Eigen::MatrixXd>(static_cast<double*>(impl_->x->x), n_, B.cols());
+  if (B.cols() > 1) {
+    // A large block's workspaces are freed at once rather than held for the solver's life.
+    for (cholmod_dense** d : {&impl_->x, &impl_->y, &impl_->e}) {
+      if (*d) cholmod_free_dense(d, c);
+    }
+  }
   return X;
 }
 

@@ -148,9 +148,57 @@ void DistributingCoupling(const BodyModel& m, int k, const std::vector<bool>& he
 
 }  // namespace
 
+// T^T A T = S^T A S + (Y + Y^T) + D^T A_dd D with Y = D^T A_df, for T = S + D. S^T A S (the free
+// block) is one pass over A; the coupling terms touch only the rows of the few dependent dofs.
+// General sparse products T^T A T took 2 s for a 100k-dof solid (bench/solid_modes.sh).
 SparseMatrix DofMap::Reduce(const SparseMatrix& A) const {
-  SparseMatrix TtA = T.transpose() * A;
-  return TtA * T;
+  const int n = n_free();
+  // Two passes over A, the second writing straight into the compressed storage of the result.
+  SparseMatrix free_block(n, n);
+  long nnz = 0;
+  for (int g = 0; g < A.outerSize(); ++g) {
+    if (free_column[static_cast<size_t>(g)] < 0) continue;
+    for (SparseMatrix::InnerIterator it(A, g); it; ++it) nnz += free_column[static_cast<size_t>(it.row())] >= 0 ? 1 : 0;
+  }
+  free_block.resizeNonZeros(nnz);
+  int* outer = free_block.outerIndexPtr();
+  int* inner = free_block.innerIndexPtr();
+  double* values = free_block.valuePtr();
+  long pos = 0;
+  outer[0] = 0;
+  for (int g = 0; g < A.outerSize(); ++g) {
+    const int c = free_column[static_cast<size_t>(g)];
+    if (c < 0) continue;
+    for (SparseMatrix::InnerIterator it(A, g); it; ++it) {
+      const int r = free_column[static_cast<size_t>(it.row())];
+      if (r < 0) continue;
+      inner[pos] = r;  // free columns are numbered in dof order: rows stay sorted
+      values[pos++] = it.value();
+    }
+    outer[c + 1] = static_cast<int>(pos);
+  }
+  if (dependent_dofs.empty()) return free_block;
+  const long k = static_cast<long>(dependent_dofs.size());
+  std::vector<int> dependent_index(static_cast<size_t>(A.rows()), -1);
+  for (long q = 0; q < k; ++q) dependent_index[static_cast<size_t>(dependent_dofs[static_cast<size_t>(q)])] = static_cast<int>(q);
+  std::vector<Eigen::Triplet<double>> df, dd;  // A_df (k x n_free) and A_dd (k x k), from A's columns (A symmetric)
+  for (long q = 0; q < k; ++q) {
+    for (SparseMatrix::InnerIterator it(A, dependent_dofs[static_cast<size_t>(q)]); it; ++it) {
+      const int c = free_column[static_cast<size_t>(it.row())];
+      const int d = dependent_index[static_cast<size_t>(it.row())];
+      if (c >= 0) df.emplace_back(static_cast<int>(q), c, it.value());
+      if (d >= 0) dd.emplace_back(static_cast<int>(q), d, it.value());
+    }
+  }
+  SparseMatrix A_df(k, n), A_dd(k, k);
+  A_df.setFromTriplets(df.begin(), df.end());
+  A_dd.setFromTriplets(dd.begin(), dd.end());
+  const SparseMatrix Dt = D.transpose();
+  const SparseMatrix Y = Dt * A_df;
+  const SparseMatrix Yt = Y.transpose();
+  const SparseMatrix A_dd_D = A_dd * D;
+  const SparseMatrix Z = Dt * A_dd_D;
+  return free_block + Y + Yt + Z;
 }
 
 Eigen::MatrixXd DofMap::ReduceLoads(const Eigen::Ref<const Eigen::MatrixXd>& F) const { return T.transpose() * F; }
@@ -212,6 +260,16 @@ DofMap BuildDofMap(const BodyModel& m, const std::vector<Support>& supports) {
   }
   map.T.resize(map.n_dofs, n_free);
   map.T.setFromTriplets(t.begin(), t.end());
+  map.free_column = column;
+  std::vector<Eigen::Triplet<double>> td;
+  for (size_t q = 0; q < deps.size(); ++q) {
+    map.dependent_dofs.push_back(deps[q].dof);
+    for (const auto& [j, c] : deps[q].terms) {
+      if (column[static_cast<size_t>(j)] >= 0) td.emplace_back(static_cast<int>(q), column[static_cast<size_t>(j)], c);
+    }
+  }
+  map.D.resize(static_cast<long>(deps.size()), n_free);
+  map.D.setFromTriplets(td.begin(), td.end());
   map.T_support.resize(map.n_dofs, static_cast<long>(map.support_dofs.size()));
   map.T_support.setFromTriplets(ts.begin(), ts.end());
   return map;

@@ -22,9 +22,14 @@ struct DofMap {
   /// (n_dofs x n_support): how the full dofs move with a unit motion of each supported dof; the
   /// support reactions of a displacement u under loads F are T_support^T (K u - F).
   SparseMatrix T_support;
+  /// T split as S + D for Reduce: the column of each full dof whose row of T is a single 1 (a
+  /// free dof; -1 otherwise), and the rows of the dofs a coupling makes dependent (D's rows).
+  std::vector<int> free_column;
+  std::vector<int> dependent_dofs;
+  SparseMatrix D;  ///< (dependent_dofs.size() x n_free)
   int n_free() const { return static_cast<int>(T.cols()); }
 
-  /// T^T A T (n_free x n_free).
+  /// T^T A T (n_free x n_free) of a symmetric A.
   SparseMatrix Reduce(const SparseMatrix& A) const;
   /// T^T F for load columns on the full dofs (n_dofs x k).
   Eigen::MatrixXd ReduceLoads(const Eigen::Ref<const Eigen::MatrixXd>& F) const;

@@ -143,8 +143,11 @@ class ShiftInvert {
   Eigen::Index rows() const { return K_.rows(); }
   Eigen::Index cols() const { return K_.cols(); }
   void set_shift(double sigma) {
-    const SparseMatrix A = K_ - sigma * M_;
-    solver_.Factorize(A);
+    if (sigma == 0.0) {
+      solver_.Factorize(K_);  // supported bodies: K itself, no shifted copy
+    } else {
+      solver_.Factorize(K_ - sigma * M_);
+    }
   }
   void perform_op(const double* x, double* y) const {
     Eigen::Map<Eigen::VectorXd>(y, rows()) = solver_.Solve(Eigen::Map<const Eigen::VectorXd>(x, rows()));

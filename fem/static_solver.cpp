@@ -19,8 +19,34 @@ Eigen::MatrixXd StaticSolver::Displacements(const Eigen::Ref<const Eigen::Matrix
 
 Eigen::MatrixXd StaticSolver::Reactions(const Eigen::Ref<const Eigen::MatrixXd>& u,
                                         const Eigen::Ref<const Eigen::MatrixXd>& loads) const {
-  const Eigen::MatrixXd residual = K_ * u - loads;
-  return map_.T_support.transpose() * residual;
+  // Only the rows T_support touches matter (the supported dofs and the dofs coupled to them), and K
+  // is symmetric: row r of K u is column r of K against u. The full product K u took a second for
+  // 108 cases on 100k dofs (bench/solid_modes.sh).
+  const SparseMatrix& Ts = map_.T_support;
+  std::vector<int> index(static_cast<size_t>(Ts.rows()), -1), rows;
+  for (int c = 0; c < Ts.outerSize(); ++c) {
+    for (SparseMatrix::InnerIterator it(Ts, c); it; ++it) {
+      if (index[static_cast<size_t>(it.row())] < 0) {
+        index[static_cast<size_t>(it.row())] = static_cast<int>(rows.size());
+        rows.push_back(static_cast<int>(it.row()));
+      }
+    }
+  }
+  Eigen::MatrixXd residual(static_cast<long>(rows.size()), u.cols());
+  for (long c = 0; c < u.cols(); ++c) {
+    for (size_t k = 0; k < rows.size(); ++k) {
+      double sum = -loads(rows[k], c);
+      for (SparseMatrix::InnerIterator it(K_, rows[k]); it; ++it) sum += it.value() * u(it.row(), c);
+      residual(static_cast<long>(k), c) = sum;
+    }
+  }
+  std::vector<Eigen::Triplet<double>> t;
+  for (int c = 0; c < Ts.outerSize(); ++c) {
+    for (SparseMatrix::InnerIterator it(Ts, c); it; ++it) t.emplace_back(index[static_cast<size_t>(it.row())], c, it.value());
+  }
+  SparseMatrix Ts_rows(static_cast<long>(rows.size()), Ts.cols());
+  Ts_rows.setFromTriplets(t.begin(), t.end());
+  return Ts_rows.transpose() * residual;
 }
 
 Eigen::MatrixXd EndResultants(const BodyModel& m, const Eigen::Ref<const Eigen::MatrixXd>& u) {

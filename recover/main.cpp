@@ -48,5 +48,6 @@ int DoMain(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  flexstress::RequestHugePages(argv);
   return flexstress::GuardedMain("flexstress-recover", [&] { return DoMain(argc, argv); });
 }

@@ -53,5 +53,6 @@ int DoMain(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  flexstress::RequestHugePages(argv);
   return flexstress::GuardedMain("flexstress-sim", [&] { return DoMain(argc, argv); });
 }
