@@ -25,6 +25,7 @@ endif()
 find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(toml11 3.7 REQUIRED CONFIG)
 find_package(Spectra 1.0 REQUIRED CONFIG)  # sparse shift-invert Lanczos for the modes of large models
+find_package(OpenMP REQUIRED)  # GCC's: element loops on all cores (fem/element_batches.h)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(FLEXSTRESS_NAN_INIT)

@@ -7,4 +7,8 @@ add_library(flexstress_fem
   mesh_abaqus.cpp mesh_file.cpp mesh_gmsh.cpp modal_analysis.cpp solid_element.cpp solid_mesh.cpp solid_shape.cpp solid_stress.cpp
   static_solver.cpp static_supports.cpp surface_loads.cpp)
 add_library(flexstress::fem ALIAS flexstress_fem)
-target_link_libraries(flexstress_fem PUBLIC flexstress::common Eigen3::Eigen PRIVATE SuiteSparse::CHOLMOD Spectra::Spectra)
+target_link_libraries(flexstress_fem PUBLIC flexstress::common Eigen3::Eigen PRIVATE SuiteSparse::CHOLMOD Spectra::Spectra
+                      OpenMP::OpenMP_CXX)
+# OpenMP runs the element loops on all cores (element_batches.h); Eigen's own products stay
+# serial, as they were.
+target_compile_definitions(flexstress_fem PRIVATE EIGEN_DONT_PARALLELIZE)

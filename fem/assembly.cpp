@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "fem/element_batches.h"
 #include "fem/element_kind.h"
 
 namespace flexstress::fem {
@@ -89,7 +90,9 @@ class BlockAssembler {
 
 SparseMatrix AssembleStiffness(const BodyModel& m) {
   BlockAssembler a(m);
-  for (int e = 0; e < m.mesh.n_elements(); ++e) a.Add(e, KindOfElement(m, e).Stiffness(m, e));
+  ForEachElementBatch<Eigen::MatrixXd>(
+      m.mesh.n_elements(), [&](int e) { return KindOfElement(m, e).Stiffness(m, e); },
+      [&](int e, const Eigen::MatrixXd& ke) { a.Add(e, ke); });
   return a.Finish();
 }
 
@@ -131,7 +134,9 @@ SparseMatrix AssembleMass(const BodyModel& m) {
   const int n_trans = TranslationalDofs(m.layout);
   if (m.mass_kind == MassKind::kConsistent) {
     BlockAssembler a(m);
-    for (int e = 0; e < m.mesh.n_elements(); ++e) a.Add(e, KindOfElement(m, e).ConsistentMass(m, e));
+    ForEachElementBatch<Eigen::MatrixXd>(
+        m.mesh.n_elements(), [&](int e) { return KindOfElement(m, e).ConsistentMass(m, e); },
+        [&](int e, const Eigen::MatrixXd& me) { a.Add(e, me); });
     SparseMatrix M = a.Finish();
     for (const auto& p : m.point_masses) {
       for (int d = 0; d < n_trans; ++d) M.coeffRef(p.node * n + d, p.node * n + d) += p.mass_kg;

@@ -39,8 +39,8 @@ struct DofMap {
 
 /// Free dofs of `supports` (the model's own, or the static cases' supports) with the model's
 /// interface couplings: a rigid coupling makes its set's dofs follow the interface node; a
-/// distributing one makes the interface node follow the weighted mean motion of its set (six of
-/// the set's dofs are eliminated, docs/solid-elements.md).
+/// distributing one makes the interface node follow the weighted mean motion of its set (its six
+/// dofs become dependent; a held one constrains the set instead, docs/solid-elements.md §2).
 /// @throws InputError for a support on a dof that a rigid coupling ties to its interface node.
 DofMap BuildDofMap(const BodyModel& m, const std::vector<Support>& supports);
 DofMap BuildDofMap(const BodyModel& m);

@@ -135,11 +135,14 @@ Eigenpairs DenseModes(const BodyModel& m, const SparseMatrix& K, const SparseMat
   return r;
 }
 
-// y = (K - sigma M)^-1 x through one CHOLMOD factorisation, for Spectra.
+// y = (K - sigma M)^-1 x through one CHOLMOD factorisation, for Spectra; with `rigid` (n x r,
+// M-orthonormal) also projected M-orthogonally to the rigid-body modes, so that they map to zero
+// and the Lanczos iteration sees the elastic modes only.
 class ShiftInvert {
  public:
   using Scalar = double;
-  ShiftInvert(const SparseMatrix& K, const SparseMatrix& M, const std::string& what) : K_(K), M_(M), solver_(what) {}
+  ShiftInvert(const SparseMatrix& K, const SparseMatrix& M, const Eigen::MatrixXd& rigid, const std::string& what)
+      : K_(K), M_(M), rigid_(rigid), M_rigid_(M * rigid), solver_(what) {}
   Eigen::Index rows() const { return K_.rows(); }
   Eigen::Index cols() const { return K_.cols(); }
   void set_shift(double sigma) {
@@ -150,24 +153,34 @@ class ShiftInvert {
     }
   }
   void perform_op(const double* x, double* y) const {
-    Eigen::Map<Eigen::VectorXd>(y, rows()) = solver_.Solve(Eigen::Map<const Eigen::VectorXd>(x, rows()));
+    Eigen::Map<Eigen::VectorXd> out(y, rows());
+    out = solver_.Solve(Eigen::Map<const Eigen::VectorXd>(x, rows()));
+    if (rigid_.cols() > 0) out -= rigid_ * (M_rigid_.transpose() * out);
   }
   double factor_nonzeros() const { return solver_.factor_nonzeros(); }
 
  private:
   const SparseMatrix& K_;
   const SparseMatrix& M_;
+  const Eigen::MatrixXd& rigid_;
+  const Eigen::MatrixXd M_rigid_;
   CholmodSolver solver_;
 };
 
-Eigenpairs SparseModes(const BodyModel& m, const SparseMatrix& K, const SparseMatrix& M, int want, double* factor_nnz) {
+// The lowest `want` modes; for a free body (rigid: its rigid-body modes on the free dofs, M-
+// orthonormal) the lowest elastic ones. Single-vector Lanczos finds the copies of a repeated
+// eigenvalue only through round-off: the 3 or 6 rigid-body modes at zero were missed with fewer
+// Lanczos vectors, so they are projected out rather than computed.
+Eigenpairs SparseModes(const BodyModel& m, const SparseMatrix& K, const SparseMatrix& M, const Eigen::MatrixXd& rigid,
+                       int want, double* factor_nnz) {
   const int n = static_cast<int>(K.rows());
   const int massive = MassiveDofs(M);
-  if (want > massive) throw InputError(TooMany(m, want, massive, "model"));
+  if (want + rigid.cols() > massive) throw InputError(TooMany(m, want + static_cast<int>(rigid.cols()), massive, "model"));
   const double sigma = m.free_modes ? FreeShift(K, M) : 0.0;
-  ShiftInvert op(K, M, m.file + ": stiffness of body '" + m.name + "'" + (m.free_modes ? " (shifted)" : ""));
+  ShiftInvert op(K, M, rigid, m.file + ": stiffness of body '" + m.name + "'" + (m.free_modes ? " (shifted)" : ""));
   Spectra::SparseSymMatProd<double> mass(M);
-  const int ncv = std::min(n, std::max(2 * want + 1, want + 20));
+  // Lanczos vectors: 25 for 10 modes took 26 solves, 30 took 31 and 21 took 28 (a 100k-dof solid).
+  const int ncv = std::min(n, std::max(2 * want + 1, want + 15));
   Spectra::SymGEigsShiftSolver<ShiftInvert, Spectra::SparseSymMatProd<double>, Spectra::GEigsMode::ShiftInvert> eigs(
       op, mass, want, ncv, sigma);
   eigs.init();
@@ -181,7 +194,29 @@ Eigenpairs SparseModes(const BodyModel& m, const SparseMatrix& K, const SparseMa
   r.lambda = eigs.eigenvalues();
   r.x = eigs.eigenvectors();
   for (long i = 0; i < r.x.cols(); ++i) r.x.col(i) /= std::sqrt(r.x.col(i).dot(M * r.x.col(i)));
+  if (m.free_modes && want > 0 && !(r.lambda[0] > 1e-8 * std::abs(sigma))) {
+    // A zero-energy motion that is not rigid: the projection leaves it at zero.
+    throw NumericalError(m.file + ": body '" + m.name + "' has a zero-frequency mode besides its rigid-body modes (omega^2 = " +
+                         std::to_string(r.lambda[0]) + "): a mechanism inside the body");
+  }
   return r;
+}
+
+// The rigid-body modes on the free dofs of a free body, M-orthonormal. Without supports the free
+// dofs are the independent ones, and a rigid motion satisfies every coupling exactly.
+Eigen::MatrixXd FreeRigidModes(const BodyModel& m, const DofMap& map, const SparseMatrix& Mf) {
+  const Eigen::MatrixXd R = RigidBodyModes(m);
+  Eigen::MatrixXd Rf = Eigen::MatrixXd::Zero(map.n_free(), R.cols());
+  for (int g = 0; g < map.n_dofs; ++g) {
+    const int c = map.free_column[static_cast<size_t>(g)];
+    if (c >= 0) Rf.row(c) = R.row(g);
+  }
+  const Eigen::MatrixXd G = Rf.transpose() * (Mf * Rf);
+  const Eigen::LLT<Eigen::MatrixXd> llt(0.5 * (G + G.transpose()));
+  if (llt.info() != Eigen::Success) {
+    throw InputError(m.file + ": body '" + m.name + "': its masses do not fix its rigid-body motions (too few nodes with mass)");
+  }
+  return llt.matrixU().solve<Eigen::OnTheRight>(Rf);  // Rf U^-1: M-orthonormal columns
 }
 
 }  // namespace
@@ -206,7 +241,12 @@ ModalResult ComputeModes(const BodyModel& m, const DofMap& map, const SparseMatr
     e = DenseModes(m, Kf, Mf, want);
     r.solver = "dense";
   } else {
-    e = SparseModes(m, Kf, Mf, want, &r.factor_nonzeros);
+    const Eigen::MatrixXd rigid = m.free_modes ? FreeRigidModes(m, map, Mf) : Eigen::MatrixXd(n, 0);
+    const Eigenpairs elastic = SparseModes(m, Kf, Mf, rigid, n_modes, &r.factor_nonzeros);
+    e.lambda = Eigen::VectorXd::Zero(want);
+    e.lambda.tail(n_modes) = elastic.lambda;
+    e.x.resize(n, want);
+    e.x << rigid, elastic.x;
     r.solver = "shift-invert Lanczos";
   }
   if (n_rigid > 0) {

@@ -2,6 +2,7 @@
 #include "fem/solid_stress.h"
 
 #include "common/error.h"
+#include "fem/element_batches.h"
 
 namespace flexstress::fem {
 namespace {
@@ -38,29 +39,42 @@ SolidShape ShapeFromName(const std::string& name) {
   throw InputError("unknown solid element type '" + name + "' (expected tet4, tet10, hex8, hex20 or hex20r)");
 }
 
+// The work runs on transposes (a node's k values contiguous): gathering element displacements
+// from and scattering nodal stresses into the (dofs x k) column-major matrices touched one cache
+// line per value. The element work (integration-point stresses, extrapolated to the element's
+// nodes) runs on all cores; the sums at the nodes in element order.
 Eigen::MatrixXd NodalStress(const SolidMeshTable& t, const Eigen::Ref<const Eigen::MatrixXd>& U, Extrapolation kind) {
   const long k = U.cols();
-  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(6L * t.n_nodes(), k);
+  const Eigen::MatrixXd Ut = U.transpose();                         // (k x 3 n)
+  Eigen::MatrixXd St = Eigen::MatrixXd::Zero(k, 6L * t.n_nodes());  // (k x 6 n)
   Eigen::VectorXi count = Eigen::VectorXi::Zero(t.n_nodes());
-  for (int e = 0; e < t.n_elements(); ++e) {
+  // One element's stresses at its nodes, (k x 6 n_element_nodes).
+  auto element_stress = [&](int e) {
     const SolidShape s = ShapeFromName(t.element_types[static_cast<size_t>(e)]);
     const std::vector<int> nodes = t.NodesOf(e);
-    const Eigen::MatrixXd xyz = Coordinates(t, nodes);
-    Eigen::MatrixXd ue(3 * static_cast<long>(nodes.size()), k);
-    for (size_t a = 0; a < nodes.size(); ++a) ue.middleRows(3 * static_cast<long>(a), 3) = U.middleRows(3L * nodes[a], 3);
+    const long n = static_cast<long>(nodes.size());
+    Eigen::MatrixXd ue(3 * n, k);
+    for (long a = 0; a < n; ++a) ue.middleRows(3 * a, 3) = Ut.middleCols(3L * nodes[static_cast<size_t>(a)], 3).transpose();
     const auto D = IsotropicElasticity(t.elasticity(e, 0), t.elasticity(e, 1));
-    const Eigen::MatrixXd ip = SolidIntegrationPointStress(s, xyz, D, ue);  // (6 n_ip x k)
-    const Eigen::MatrixXd& E = IntegrationPointExtrapolation(s, kind);      // (n x n_ip)
+    const Eigen::MatrixXd ip_t = SolidIntegrationPointStress(s, Coordinates(t, nodes), D, ue).transpose();  // (k x 6 n_ip)
+    const Eigen::MatrixXd& E = IntegrationPointExtrapolation(s, kind);  // (n x n_ip)
+    Eigen::MatrixXd out = Eigen::MatrixXd::Zero(k, 6 * n);
+    for (long a = 0; a < n; ++a) {
+      for (long g = 0; g < E.cols(); ++g) out.middleCols(6 * a, 6) += E(a, g) * ip_t.middleCols(6 * g, 6);
+    }
+    return out;
+  };
+  ForEachElementBatch<Eigen::MatrixXd>(t.n_elements(), element_stress, [&](int e, const Eigen::MatrixXd& out) {
+    const std::vector<int> nodes = t.NodesOf(e);
     for (size_t a = 0; a < nodes.size(); ++a) {
-      auto row = S.middleRows(6L * nodes[a], 6);
-      for (long g = 0; g < E.cols(); ++g) row += E(static_cast<long>(a), g) * ip.middleRows(6 * g, 6);
+      St.middleCols(6L * nodes[a], 6) += out.middleCols(6 * static_cast<long>(a), 6);
       ++count[nodes[a]];
     }
-  }
+  });
   for (int p = 0; p < t.n_nodes(); ++p) {
-    if (count[p] > 0) S.middleRows(6L * p, 6) /= count[p];
+    if (count[p] > 0) St.middleCols(6L * p, 6) /= count[p];
   }
-  return S;
+  return St.transpose();
 }
 
 Eigen::MatrixXd StressOperator(const SolidMeshTable& t, int e, const Eigen::Vector3d& xi) {
