@@ -45,7 +45,7 @@ void WriteInfluenceFile(const std::string& path, const InfluenceData& d, const P
     w.Vector("/omega_rad_s", d.omega_rad_s, "rad/s");
     w.Matrix("/case_reactions", d.case_reactions, "N or N m per unit case coefficient");
     w.Matrix("/case_net_force", d.case_net_force, "N per unit case coefficient");
-    w.Matrix("/mode_shapes", d.mode_shapes, "1/sqrt(kg) (translations m, rotations rad, per unit modal coordinate)");
+    w.Matrix("/mode_shapes", d.mode_shapes, "1/sqrt(kg) (translations m, rotations rad, per unit modal coordinate)", kPlain);
     w.AttrInt("/mode_shapes", "dofs_per_node", DofsPerNode(d.layout));
     const StiffenedRecovery& s = d.stiffened;
     if (!s.empty()) {

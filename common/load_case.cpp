@@ -111,7 +111,7 @@ Eigen::MatrixXd CaseCoefficients(const std::vector<LoadCase>& cases, const BodyT
 }
 
 std::vector<LoadCase> BuildCaseSet(CaseSet set, int n_modes, bool gravity, const std::vector<std::int64_t>& load_nodes,
-                                   bool moments, bool planar_model, bool out_of_plane_modes) {
+                                   bool moments, bool planar_model, const std::vector<bool>& out_of_plane_modes) {
   std::vector<LoadCase> cases;
   auto rigid = [&](int term) {
     LoadCase c;
@@ -139,7 +139,9 @@ std::vector<LoadCase> BuildCaseSet(CaseSet set, int n_modes, bool gravity, const
     for (int i = 0; i < n_modes; ++i) {
       deform(CaseKind::kDeformationInPlane, i);
       deform(CaseKind::kDeformationCross, i);
-      if (out_of_plane_modes) deform(CaseKind::kDeformationOutOfPlane, i);
+      if (static_cast<size_t>(i) < out_of_plane_modes.size() && out_of_plane_modes[static_cast<size_t>(i)]) {
+        deform(CaseKind::kDeformationOutOfPlane, i);
+      }
     }
     n_dir = 2;
     moment_axes = {2};

@@ -83,10 +83,11 @@ Eigen::MatrixXd CaseCoefficients(const std::vector<LoadCase>& cases, const BodyT
 /// The cases of `set`: `gravity` adds the translational rigid cases to the fixed set; force (and
 /// with `moments`, moment) cases for each load node. `planar_model`: the body model has in-plane
 /// DOFs only (x, y, rz), so the fixed set keeps in-plane directions only, and the general set is
-/// refused. `out_of_plane_modes`: the modes move across the plane too (solids), so the planar set
-/// has a third case per mode for that motion's inertia (kDeformationOutOfPlane).
+/// refused. `out_of_plane_modes` (one flag per mode, or empty): the modes that move across the
+/// plane too (solids, spatial frames bent out of it: fea::ModesLeaveThePlane); the planar set has
+/// a third case for each of them, for that motion's inertia (kDeformationOutOfPlane).
 /// @throws InputError for a general set on a planar model.
 std::vector<LoadCase> BuildCaseSet(CaseSet set, int n_modes, bool gravity, const std::vector<std::int64_t>& load_nodes,
-                                   bool moments, bool planar_model, bool out_of_plane_modes = false);
+                                   bool moments, bool planar_model, const std::vector<bool>& out_of_plane_modes = {});
 
 }  // namespace flexstress

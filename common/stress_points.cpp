@@ -12,7 +12,7 @@ namespace flexstress {
 namespace {
 
 const char* const kMeasureNames[] = {"sxx", "syy", "szz", "sxy", "syz", "szx", "vonmises", "signed_vonmises",
-                                     "max_principal", "min_principal", "tresca"};
+                                     "max_principal", "min_principal", "tresca", "max_shear"};
 
 }  // namespace
 

@@ -29,7 +29,8 @@ enum class StressMeasure {
   kVonMises,
   kSignedVonMises,  ///< von Mises with the sign of the principal stress of largest magnitude
   kMaxPrincipal, kMinPrincipal,
-  kTresca,          ///< maximum shear stress, (s1 - s3) / 2
+  kTresca,          ///< Tresca equivalent stress, s1 - s3 (what yield by shear compares to the yield stress)
+  kMaxShear,        ///< maximum shear stress, (s1 - s3) / 2
 };
 const char* StressMeasureName(StressMeasure m);  ///< "sxx", ..., "vonmises", "signed_vonmises", ...
 

@@ -13,7 +13,7 @@ int GuardedMain(const char* tool, const std::function<int()>& body);
 /// Called first in main: re-executes the tool once with glibc's malloc asking for transparent huge
 /// pages (GLIBC_TUNABLES=glibc.malloc.hugetlb=1, read only at process start). On the VMs this runs
 /// on, the first touch of fresh memory costs ~14 us per 4 KiB page; 2 MiB pages cut that 20 to 30
-/// times, and a 100k-dof solid's modes 1.5 times (docs/performance.md). Nothing happens when the
+/// times, and a 100k-dof solid's fea run 1.2 times (docs/solid-elements.md §5). Nothing happens when the
 /// kernel offers no huge pages on request, when the setting is already there, under valgrind, or
 /// with FLEXSTRESS_HUGEPAGES=0; a failed exec carries on with small pages.
 void RequestHugePages(char** argv);

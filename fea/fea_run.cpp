@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <functional>
+#include <memory>
 
 #include "common/atomic_output.h"
 #include "common/error.h"
@@ -47,6 +49,19 @@ class Lap {
 
 std::string InSeconds(double s) { return " in " + FormatNumber(s, "%.2f") + " s"; }
 
+InfluenceSummary WriteInfluence(const fem::BodyModel& model, const ModesData& modes, const fem::StaticSolver& solver,
+                                const std::string& support_text, double solver_seconds, const Progress& progress,
+                                const std::string& output_path, std::chrono::steady_clock::time_point t0,
+                                const std::function<Provenance(const SummaryRecord&)>& provenance_of);
+
+bool SameSupports(const std::vector<fem::Support>& a, const std::vector<fem::Support>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t k = 0; k < a.size(); ++k) {
+    if (a[k].node != b[k].node || a[k].dofs != b[k].dofs) return false;
+  }
+  return true;
+}
+
 std::string DescribeOverrides(const std::vector<std::string>& overrides) {
   std::string s;
   for (const auto& o : overrides) s += "set = " + o + "\n";
@@ -59,12 +74,21 @@ void ModesOptions::Validate() const {
   if (model_path.empty()) throw InputError("--model: a body-model file is required");
   if (output_path.empty()) throw InputError("--output: an output file is required");
   RequireDistinctOutput(output_path, {model_path});
+  if (!influence_path.empty()) {
+    RequireDistinctOutput(influence_path, {model_path});
+    try {
+      RequireDistinctOutput(influence_path, {output_path});
+    } catch (const InputError&) {
+      throw InputError("--influence: '" + influence_path + "' is also the modes file (-o); give two files");
+    }
+  }
   ParseOverrides(overrides);
 }
 
 std::string ModesOptions::Describe() const {
   return "model = " + model_path + "\n" + DescribeOverrides(overrides) + "output = " + output_path + "\nmodes = " +
-         (n_modes > 0 ? std::to_string(n_modes) : std::string("from model")) + "\n";
+         (n_modes > 0 ? std::to_string(n_modes) : std::string("from model")) + "\n" +
+         (influence_path.empty() ? "" : "influence = " + influence_path + "\n");
 }
 
 SummaryRecord ModesSummary::Record() const {
@@ -102,11 +126,25 @@ ModesSummary RunModes(const ModesOptions& options) {
   }
   ModesSummary s;
   Lap lap;
-  const fem::SparseMatrix K = fem::AssembleStiffness(model), M = fem::AssembleMass(model);
+  fem::SparseMatrix K = fem::AssembleStiffness(model);
+  const fem::SparseMatrix M = fem::AssembleMass(model);
   s.assembly_seconds = lap();
   progress.Line("assembled K (" + std::to_string(K.nonZeros()) + " non-zeros) and M" + InSeconds(s.assembly_seconds) +
                 "; solving for " + std::to_string(n_modes) + " modes");
-  const fem::ModalResult modes = fem::ComputeModes(model, map, K, M, n_modes);
+  // With --influence, when the static cases use the modal supports (a supported body), one
+  // factorisation of K serves the Lanczos iteration and the static cases.
+  std::unique_ptr<fem::StaticSolver> static_solver;
+  std::string support_text;
+  std::vector<fem::Support> static_supports;
+  if (!options.influence_path.empty()) {
+    static_supports = fem::StaticCaseSupports(model, &support_text);
+    if (!model.free_modes && SameSupports(static_supports, model.supports)) {
+      static_solver = std::make_unique<fem::StaticSolver>(model, static_supports, std::move(K));
+    }
+  }
+  const fem::SparseMatrix& stiffness = static_solver ? static_solver->stiffness() : K;
+  const fem::ModalResult modes =
+      fem::ComputeModes(model, map, stiffness, M, n_modes, static_solver ? &static_solver->factor() : nullptr);
   s.eigen_seconds = lap();
 
   ModesData d;
@@ -146,7 +184,7 @@ ModesSummary RunModes(const ModesOptions& options) {
   s.n_stiffening_cases = static_cast<int>(d.stiffening.cases.size());
   s.solver = modes.solver;
   s.factor_nonzeros = modes.factor_nonzeros;
-  s.stiffness_nonzeros = static_cast<double>(K.nonZeros());
+  s.stiffness_nonzeros = static_cast<double>(stiffness.nonZeros());
   s.mass_kg = d.node_mass_kg.sum();
   s.peak_memory_MiB = PeakMemoryMiB();
   std::string freqs;
@@ -165,6 +203,16 @@ ModesSummary RunModes(const ModesOptions& options) {
   WriteModesFile(options.output_path, d, {"flexstress-fea modes", options.Describe(), record});
   PrintSummary(progress, record);
   progress.Line("wrote " + options.output_path + " (fingerprint " + d.fingerprint + ")");
+  if (!options.influence_path.empty()) {
+    const Progress influence_progress(options.quiet, "flexstress-fea modes --influence");
+    Lap influence_lap;
+    const bool shared = static_solver != nullptr;
+    if (!shared) static_solver = std::make_unique<fem::StaticSolver>(model, static_supports, std::move(K));
+    const double solver_seconds = influence_lap();
+    WriteInfluence(model, d, *static_solver, support_text + (shared ? " (factorised once for the modes and the cases)" : ""),
+                   solver_seconds, influence_progress, options.influence_path, std::chrono::steady_clock::now(),
+                   [&](const SummaryRecord& r) { return Provenance{"flexstress-fea modes --influence", options.Describe(), r}; });
+  }
   return s;
 }
 
@@ -193,33 +241,28 @@ SummaryRecord InfluenceSummary::Record() const {
           {"seconds", Fmt(seconds)}};
 }
 
-InfluenceSummary RunInfluence(const InfluenceOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
-  options.Validate();
-  RemoveStaleOutput(options.output_path);
-  Progress progress(options.quiet, "flexstress-fea influence");
-  const fem::BodyModel model = fem::LoadBodyModel(options.model_path, ParseOverrides(options.overrides));
-  const ModesData modes = ReadModesFile(options.modes_path);
-  if (modes.model_hash != fem::ModelHash(model)) {
-    throw InputError(options.modes_path + ": was computed from a different body model than " + options.model_path +
-                     " (model hash " + modes.model_hash + " vs " + fem::ModelHash(model) +
-                     "): rerun 'flexstress-fea modes'");
-  }
+namespace {
+
+// The influence file of `model` on `modes`, with `solver` factorised on the static cases' supports
+// (built in `solver_seconds`); `provenance_of` makes the file's provenance from its summary.
+InfluenceSummary WriteInfluence(const fem::BodyModel& model, const ModesData& modes, const fem::StaticSolver& solver,
+                                const std::string& support_text, double solver_seconds, const Progress& progress,
+                                const std::string& output_path, std::chrono::steady_clock::time_point t0,
+                                const std::function<Provenance(const SummaryRecord&)>& provenance_of) {
   const fem::InfluenceSpec& spec = model.influence;
   const std::vector<LoadCase> cases =
-      BuildCaseSet(spec.case_set, modes.n_modes(), spec.gravity, spec.load_nodes, spec.moments, model.planar(), model.solid());
+      BuildCaseSet(spec.case_set, modes.n_modes(), spec.gravity, spec.load_nodes, spec.moments, model.planar(),
+                   ModesLeaveThePlane(model, modes));
   progress.Line("body '" + model.name + "': case set '" + CaseSetName(spec.case_set) + "', " +
                 std::to_string(cases.size()) + " static cases (" + std::to_string(modes.n_modes()) + " modes, " +
                 std::to_string(spec.load_nodes.size()) + " load nodes)");
 
   InfluenceSummary s;
   Lap lap;
-  std::string support_text;
-  const fem::StaticSolver solver(model, fem::StaticCaseSupports(model, &support_text));
   progress.Line("static support: " + support_text);
   const Eigen::MatrixXd F = CaseLoadVectors(model, modes.node_mass_kg, modes, cases);
   const Eigen::MatrixXd U = solver.Displacements(F);
-  s.solve_seconds = lap();
+  s.solve_seconds = solver_seconds + lap();
   s.n_free_dofs = solver.dof_map().n_free();
   progress.Line("solved " + std::to_string(cases.size()) + " cases with one factorisation (" +
                 std::to_string(s.n_free_dofs) + " free dofs)" + InSeconds(s.solve_seconds));
@@ -277,10 +320,35 @@ InfluenceSummary RunInfluence(const InfluenceOptions& options) {
   s.peak_memory_MiB = PeakMemoryMiB();
   s.seconds = Seconds(t0);
   const SummaryRecord record = s.Record();
-  WriteInfluenceFile(options.output_path, d, {"flexstress-fea influence", options.Describe(), record});
+  WriteInfluenceFile(output_path, d, provenance_of(record));
   PrintSummary(progress, record);
-  progress.Line("wrote " + options.output_path);
+  progress.Line("wrote " + output_path);
   return s;
+}
+
+
+}  // namespace
+
+InfluenceSummary RunInfluence(const InfluenceOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  options.Validate();
+  RemoveStaleOutput(options.output_path);
+  Progress progress(options.quiet, "flexstress-fea influence");
+  const fem::BodyModel model = fem::LoadBodyModel(options.model_path, ParseOverrides(options.overrides));
+  const ModesData modes = ReadModesFile(options.modes_path);
+  if (modes.model_hash != fem::ModelHash(model)) {
+    throw InputError(options.modes_path + ": was computed from a different body model than " + options.model_path +
+                     " (model hash " + modes.model_hash + " vs " + fem::ModelHash(model) +
+                     "): rerun 'flexstress-fea modes'");
+  }
+  Lap lap;
+  std::string support_text;
+  const fem::StaticSolver solver(model, fem::StaticCaseSupports(model, &support_text));
+  const double solver_seconds = lap();
+  return WriteInfluence(model, modes, solver, support_text, solver_seconds, progress, options.output_path, t0,
+                        [&](const SummaryRecord& record) {
+                          return Provenance{"flexstress-fea influence", options.Describe(), record};
+                        });
 }
 
 void ModelOptions::Validate() const {

@@ -17,6 +17,9 @@ struct ModesOptions {
   int n_modes = -1;  ///< overrides [modes] count when > 0
   bool quiet = false;
   std::vector<std::string> overrides;  ///< --set PATH=VALUE on the body model
+  /// When set, also the influence file (as `influence` would write it), in the same run: one
+  /// mesh reading and assembly, and one factorisation when the static cases use the modal supports.
+  std::string influence_path;
   /// @throws InputError naming the option.
   void Validate() const;
   std::string Describe() const;

@@ -1,6 +1,9 @@
 // Case load vectors: -m_p R(s0)[:,k], -m_p phi_i(p) (and its planar/general variants), unit forces.
 #include "fea/load_vectors.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "common/error.h"
 
 namespace flexstress::fea {
@@ -56,6 +59,21 @@ Eigen::MatrixXd CaseLoadVectors(const fem::BodyModel& m, const Eigen::VectorXd& 
     }
   }
   return F;
+}
+
+std::vector<bool> ModesLeaveThePlane(const fem::BodyModel& m, const ModesData& modes) {
+  std::vector<bool> out(static_cast<size_t>(modes.n_modes()), false);
+  if (m.planar()) return out;
+  for (int i = 0; i < modes.n_modes(); ++i) {
+    double largest = 0, across = 0;
+    for (int p = 0; p < modes.n_points(); ++p) {
+      const Eigen::Vector3d t = modes.Translation(i, p);
+      largest = std::max(largest, t.cwiseAbs().maxCoeff());
+      across = std::max(across, std::abs(t.z()));
+    }
+    out[static_cast<size_t>(i)] = across > 1e-9 * largest;
+  }
+  return out;
 }
 
 Eigen::MatrixXd NetForce(const fem::BodyModel& m, const Eigen::MatrixXd& loads) {

@@ -18,6 +18,12 @@ namespace flexstress::fea {
 Eigen::MatrixXd CaseLoadVectors(const fem::BodyModel& m, const Eigen::VectorXd& node_mass_kg, const ModesData& modes,
                                 const std::vector<LoadCase>& cases);
 
+/// For each mode of a spatial body, whether it moves across the plane z = 0 beyond round-off
+/// (solids: by the Poisson effect at least; spatial frames: the modes bent out of the plane). Such
+/// a mode needs a third case in the planar set (kDeformationOutOfPlane); for the others it would
+/// carry no load. All false for planar models.
+std::vector<bool> ModesLeaveThePlane(const fem::BodyModel& m, const ModesData& modes);
+
 /// Resultant force of each load column: sum of the translational nodal loads, (3 x n_cases).
 Eigen::MatrixXd NetForce(const fem::BodyModel& m, const Eigen::MatrixXd& loads);
 

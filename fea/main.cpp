@@ -25,6 +25,8 @@ int DoMain(int argc, char** argv) {
   modes->add_option("--set", mo.overrides, set_help);
   modes->add_option("-o,--output", mo.output_path, "modes file to write (HDF5)")->required();
   modes->add_option("-m,--modes", mo.n_modes, "number of modes (default: [modes] count)")->check(CLI::Range(1, 100000));
+  modes->add_option("--influence", mo.influence_path,
+                    "also write the influence file (HDF5) in this run, sharing the factorisation when it can");
   modes->add_flag("-q,--quiet", mo.quiet, "no progress on stderr");
   flexstress::fea::InfluenceOptions io;
   auto* infl = app.add_subcommand("influence", "stress influence coefficients of the load cases");

@@ -15,7 +15,8 @@ ModalStiffening ComputeStiffening(const fem::BodyModel& m, const ModesData& mode
   if (!spec.given || m.solid()) return st;
   st.case_set = spec.case_set;
   const std::vector<LoadCase> cases =
-      BuildCaseSet(spec.case_set, modes.n_modes(), spec.gravity, spec.load_nodes, spec.moments, m.planar(), m.solid());
+      BuildCaseSet(spec.case_set, modes.n_modes(), spec.gravity, spec.load_nodes, spec.moments, m.planar(),
+                   ModesLeaveThePlane(m, modes));
   // The same static problem as the influence cases: the static supports, which define the body
   // frame as the modal supports do.
   std::string support_text;

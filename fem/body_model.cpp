@@ -10,6 +10,7 @@
 #include "common/id_index.h"
 #include "common/provenance.h"
 #include "common/toml_table.h"
+#include "fem/mesh_file.h"
 #include "fem/solid_mesh.h"
 
 namespace flexstress::fem {
@@ -109,13 +110,7 @@ int BodyModel::PointDof(int point, int d) const {
 }
 
 const std::vector<int>& NodeSet(const BodyModel& m, const std::string& name, const std::string& where) {
-  auto it = m.mesh.node_sets.find(name);
-  if (it == m.mesh.node_sets.end()) {
-    // Abaqus set names are case-insensitive (the .inp reader keeps them upper-case).
-    std::string upper = name;
-    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    it = m.mesh.node_sets.find(upper);
-  }
+  const auto it = FindSet(m.mesh.node_sets, name);
   if (it == m.mesh.node_sets.end()) {
     std::string names;
     for (const auto& [n, nodes] : m.mesh.node_sets) names += (names.empty() ? "" : ", ") + n;

@@ -4,6 +4,7 @@
 // Gmsh physical surface, an .inp ELSET of CPS6 faces).
 #pragma once
 
+#include <cctype>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -40,5 +41,16 @@ MeshFile ReadAbaqusMesh(const std::string& path);
 
 /// Set names for messages: "A, B, C" or "(none)".
 std::string SetNames(const std::map<std::string, std::vector<std::int64_t>>& sets);
+
+/// The set `name` of a set map (node or element sets): as written, else upper-case, since Abaqus
+/// set names are case-insensitive and the .inp reader keeps them upper-case. end() if neither.
+template <class SetMap>
+typename SetMap::const_iterator FindSet(const SetMap& sets, const std::string& name) {
+  auto it = sets.find(name);
+  if (it != sets.end()) return it;
+  std::string upper = name;
+  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return sets.find(upper);
+}
 
 }  // namespace flexstress::fem

@@ -50,9 +50,11 @@ int MassiveDofs(const SparseMatrix& M) {
   return n;
 }
 
+// `want` counts the rigid-body modes of a free body too; the message gives the user's count.
 std::string TooMany(const BodyModel& m, int want, int available, const char* what) {
-  return m.file + ": [modes] count = " + std::to_string(want) + " but the " + what + " has only " +
-         std::to_string(available) + " finite modes (refine the mesh)";
+  const int rigid = m.free_modes ? (m.planar() ? 3 : 6) : 0;
+  return m.file + ": [modes] count = " + std::to_string(want - rigid) + (rigid ? " (+ " + std::to_string(rigid) + " rigid-body modes)" : "") +
+         " but the " + what + " has only " + std::to_string(available) + " finite modes (refine the mesh)";
 }
 
 // Free bodies: a shift below zero keeps K - sigma M positive definite. Its size, a millionth of
@@ -141,30 +143,39 @@ Eigenpairs DenseModes(const BodyModel& m, const SparseMatrix& K, const SparseMat
 class ShiftInvert {
  public:
   using Scalar = double;
-  ShiftInvert(const SparseMatrix& K, const SparseMatrix& M, const Eigen::MatrixXd& rigid, const std::string& what)
-      : K_(K), M_(M), rigid_(rigid), M_rigid_(M * rigid), solver_(what) {}
+  /// `shared`: a factorisation of K to use when the shift is zero (else its own is made).
+  ShiftInvert(const SparseMatrix& K, const SparseMatrix& M, const Eigen::MatrixXd& rigid, const CholmodSolver* shared,
+              const std::string& what)
+      : K_(K), M_(M), rigid_(rigid), M_rigid_(M * rigid), shared_(shared), own_(what) {}
   Eigen::Index rows() const { return K_.rows(); }
   Eigen::Index cols() const { return K_.cols(); }
   void set_shift(double sigma) {
-    if (sigma == 0.0) {
-      solver_.Factorize(K_);  // supported bodies: K itself, no shifted copy
-    } else {
-      solver_.Factorize(K_ - sigma * M_);
+    if (sigma == 0.0 && shared_ != nullptr) {
+      solver_ = shared_;
+      return;
     }
+    if (sigma == 0.0) {
+      own_.Factorize(K_);  // supported bodies: K itself, no shifted copy
+    } else {
+      own_.Factorize(K_ - sigma * M_);
+    }
+    solver_ = &own_;
   }
   void perform_op(const double* x, double* y) const {
     Eigen::Map<Eigen::VectorXd> out(y, rows());
-    out = solver_.Solve(Eigen::Map<const Eigen::VectorXd>(x, rows()));
+    out = solver_->Solve(Eigen::Map<const Eigen::VectorXd>(x, rows()));
     if (rigid_.cols() > 0) out -= rigid_ * (M_rigid_.transpose() * out);
   }
-  double factor_nonzeros() const { return solver_.factor_nonzeros(); }
+  double factor_nonzeros() const { return solver_->factor_nonzeros(); }
 
  private:
   const SparseMatrix& K_;
   const SparseMatrix& M_;
   const Eigen::MatrixXd& rigid_;
   const Eigen::MatrixXd M_rigid_;
-  CholmodSolver solver_;
+  const CholmodSolver* shared_;
+  CholmodSolver own_;
+  const CholmodSolver* solver_ = nullptr;
 };
 
 // The lowest `want` modes; for a free body (rigid: its rigid-body modes on the free dofs, M-
@@ -172,12 +183,12 @@ class ShiftInvert {
 // eigenvalue only through round-off: the 3 or 6 rigid-body modes at zero were missed with fewer
 // Lanczos vectors, so they are projected out rather than computed.
 Eigenpairs SparseModes(const BodyModel& m, const SparseMatrix& K, const SparseMatrix& M, const Eigen::MatrixXd& rigid,
-                       int want, double* factor_nnz) {
+                       const CholmodSolver* factor_of_K, int want, double* factor_nnz) {
   const int n = static_cast<int>(K.rows());
   const int massive = MassiveDofs(M);
   if (want + rigid.cols() > massive) throw InputError(TooMany(m, want + static_cast<int>(rigid.cols()), massive, "model"));
   const double sigma = m.free_modes ? FreeShift(K, M) : 0.0;
-  ShiftInvert op(K, M, rigid, m.file + ": stiffness of body '" + m.name + "'" + (m.free_modes ? " (shifted)" : ""));
+  ShiftInvert op(K, M, rigid, factor_of_K, m.file + ": stiffness of body '" + m.name + "'" + (m.free_modes ? " (shifted)" : ""));
   Spectra::SparseSymMatProd<double> mass(M);
   // Lanczos vectors: 25 for 10 modes took 26 solves, 30 took 31 and 21 took 28 (a 100k-dof solid).
   const int ncv = std::min(n, std::max(2 * want + 1, want + 15));
@@ -222,14 +233,18 @@ Eigen::MatrixXd FreeRigidModes(const BodyModel& m, const DofMap& map, const Spar
 }  // namespace
 
 ModalResult ComputeModes(const BodyModel& m, const DofMap& map, const SparseMatrix& K, const SparseMatrix& M,
-                         int n_modes) {
-  const SparseMatrix Kf = map.Reduce(K), Mf = map.Reduce(M);
+                         int n_modes, const CholmodSolver* factor_of_K) {
   const int n = map.n_free();
   const int n_rigid = m.free_modes ? (m.planar() ? 3 : 6) : 0;
   const int want = n_modes + n_rigid;
+  const bool dense = n <= kDenseLimit || 4 * want > n;
+  const bool shared = factor_of_K != nullptr && !dense && !m.free_modes;
+  // With a shared factorisation the reduced K is not needed (only its size).
+  const SparseMatrix Kf = shared ? SparseMatrix(n, n) : map.Reduce(K);
+  const SparseMatrix Mf = map.Reduce(M);
   ModalResult r;
   Eigenpairs e;
-  if (n <= kDenseLimit || 4 * want > n) {
+  if (dense) {
     if (!m.free_modes) {
       Eigen::LLT<Eigen::MatrixXd> kllt{Eigen::MatrixXd(Kf)};
       if (kllt.info() != Eigen::Success) {
@@ -242,7 +257,7 @@ ModalResult ComputeModes(const BodyModel& m, const DofMap& map, const SparseMatr
     r.solver = "dense";
   } else {
     const Eigen::MatrixXd rigid = m.free_modes ? FreeRigidModes(m, map, Mf) : Eigen::MatrixXd(n, 0);
-    const Eigenpairs elastic = SparseModes(m, Kf, Mf, rigid, n_modes, &r.factor_nonzeros);
+    const Eigenpairs elastic = SparseModes(m, Kf, Mf, rigid, shared ? factor_of_K : nullptr, n_modes, &r.factor_nonzeros);
     e.lambda = Eigen::VectorXd::Zero(want);
     e.lambda.tail(n_modes) = elastic.lambda;
     e.x.resize(n, want);

@@ -7,6 +7,7 @@
 
 #include "fem/assembly.h"
 #include "fem/body_model.h"
+#include "fem/cholmod_solver.h"
 
 namespace flexstress::fem {
 
@@ -28,8 +29,9 @@ struct ModalResult {
 /// component is made positive (deterministic sign).
 /// @throws InputError if more modes are requested than the model has;
 /// NumericalError if the supported stiffness is singular (mechanism), or a free body has more
-/// than its rigid-body modes at zero frequency.
+/// than its rigid-body modes at zero frequency. `factor_of_K`: a factorisation of map.Reduce(K)
+/// to reuse in the Lanczos iteration of a supported body (a static solver's on the same supports).
 ModalResult ComputeModes(const BodyModel& m, const DofMap& map, const SparseMatrix& K, const SparseMatrix& M,
-                         int n_modes);
+                         int n_modes, const CholmodSolver* factor_of_K = nullptr);
 
 }  // namespace flexstress::fem

@@ -96,7 +96,7 @@ void ReadSolidMesh(TomlTable& t, BodyModel& m) {
   }
   std::set<std::int64_t> chosen;
   if (!selection.empty()) {
-    const auto it = f.element_sets.find(selection);
+    const auto it = FindSet(f.element_sets, selection);
     if (it == f.element_sets.end()) {
       t.Fail("elements", "element set '" + selection + "' is not in " + path + " (its element sets: " + SetNames(f.element_sets) + ")");
     }
@@ -105,8 +105,12 @@ void ReadSolidMesh(TomlTable& t, BodyModel& m) {
   g.node_ids = f.node_ids;
   g.node_xyz_m = f.node_xyz_m;
   std::vector<bool> used(f.node_ids.size(), false);
+  std::set<std::int64_t> element_ids;
   for (const auto& fe : f.elements) {
     if (!selection.empty() && !chosen.count(fe.id)) continue;
+    if (!element_ids.insert(fe.id).second) {
+      throw InputError(AtLocation(path, fe.line, "element " + std::to_string(fe.id) + " is defined twice"));
+    }
     Element e;
     e.id = fe.id;
     e.type = TypeOf(fe);
@@ -132,7 +136,7 @@ void ReadSolidMesh(TomlTable& t, BodyModel& m) {
   }
   if (g.elements.empty()) {
     throw InputError(path + ": the mesh has no 3D elements" + (selection.empty() ? "" : " in set '" + selection + "'") +
-                     " (a solid body takes tet4, tet10, hex8 and hex20 elements)");
+                     " (a solid body takes tet4, tet10, hex8, hex20 and hex20r elements)");
   }
   std::vector<std::int64_t> unused;
   for (size_t k = 0; k < used.size(); ++k) {

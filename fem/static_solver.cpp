@@ -1,6 +1,8 @@
 // Static solves with one factorisation and a block of right-hand sides.
 #include "fem/static_solver.h"
 
+#include <utility>
+
 #include "fem/frame_element.h"
 
 namespace flexstress::fem {
@@ -8,8 +10,10 @@ namespace flexstress::fem {
 StaticSolver::StaticSolver(const BodyModel& m) : StaticSolver(m, m.supports) {}
 
 StaticSolver::StaticSolver(const BodyModel& m, const std::vector<Support>& supports)
-    : map_(BuildDofMap(m, supports)), K_(AssembleStiffness(m)),
-      solver_(m.file + ": stiffness of body '" + m.name + "'") {
+    : StaticSolver(m, supports, AssembleStiffness(m)) {}
+
+StaticSolver::StaticSolver(const BodyModel& m, const std::vector<Support>& supports, SparseMatrix K)
+    : map_(BuildDofMap(m, supports)), K_(std::move(K)), solver_(m.file + ": stiffness of body '" + m.name + "'") {
   solver_.Factorize(FreeBlock(K_, map_));
 }
 

@@ -19,6 +19,9 @@ class StaticSolver {
   /// @throws NumericalError for a mechanism.
   explicit StaticSolver(const BodyModel& m);
   StaticSolver(const BodyModel& m, const std::vector<Support>& supports);
+  /// With the model's stiffness already assembled (AssembleStiffness(m)), e.g. by a modes run
+  /// that then shares this factorisation (ComputeModes' `factor_of_K`).
+  StaticSolver(const BodyModel& m, const std::vector<Support>& supports, SparseMatrix K);
 
   /// Full displacements (n_dofs x k) for full nodal loads (n_dofs x k); supported dofs stay 0.
   Eigen::MatrixXd Displacements(const Eigen::Ref<const Eigen::MatrixXd>& loads) const;
@@ -28,6 +31,8 @@ class StaticSolver {
 
   const DofMap& dof_map() const { return map_; }
   const SparseMatrix& stiffness() const { return K_; }
+  /// The factorisation of the free-dof stiffness, dof_map().Reduce(stiffness()).
+  const CholmodSolver& factor() const { return solver_; }
 
  private:
   DofMap map_;

@@ -115,6 +115,17 @@ std::vector<Support> StaticCaseSupports(const BodyModel& m, std::string* descrip
                    ") clamped, 6 dofs (chosen for the free body)";
     return {{m.n_nodes(), {0, 1, 2, 3, 4, 5}}};
   }
+  if (!m.solid()) {
+    // A frame node has rotations: one node clamped is determinate (the one nearest the centroid,
+    // for short lever arms). A 3-2-1 support would hold rotations as if they were translations.
+    const Eigen::Vector3d centroid = m.mesh.node_xyz_m.colwise().mean().transpose();
+    Eigen::Index p = 0;
+    (m.mesh.node_xyz_m.rowwise() - centroid.transpose()).rowwise().squaredNorm().minCoeff(&p);
+    Support clamp{static_cast<int>(p), {}};
+    for (int d = 0; d < m.dofs_per_node(); ++d) clamp.dofs.push_back(d);
+    *description = "node " + std::to_string(m.PointId(clamp.node)) + " clamped (chosen for the free body)";
+    return {clamp};
+  }
   std::vector<Support> s = ThreeTwoOneSupport(m);
   *description = "3-2-1 on nodes " + std::to_string(m.PointId(s[0].node)) + ", " + std::to_string(m.PointId(s[1].node)) +
                  ", " + std::to_string(m.PointId(s[2].node)) + " (chosen for the free body)";

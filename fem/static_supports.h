@@ -10,9 +10,10 @@
 namespace flexstress::fem {
 
 /// [influence.supports] if given; else the modal [[supports]]; else (free-free modes) the first
-/// interface node clamped (6 dofs), or, without interfaces, a 3-2-1 support on three mesh nodes far
-/// apart. `description` receives one line saying which.
-/// @throws InputError if a free body has no three mesh nodes off one line.
+/// interface node clamped (6 dofs); else, for a frame, the node nearest the centroid clamped (all
+/// its dofs), for a solid a 3-2-1 support on three mesh nodes far apart. `description` receives
+/// one line saying which.
+/// @throws InputError if a free solid has no three mesh nodes off one line.
 std::vector<Support> StaticCaseSupports(const BodyModel& m, std::string* description);
 
 /// A 3-2-1 support on mesh nodes: a node A (3 translations), a node B far from it (the 2

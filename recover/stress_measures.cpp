@@ -20,7 +20,8 @@ double StressMeasureOf(StressMeasure m, const Eigen::Matrix<double, 6, 1>& s) {
   switch (m) {
     case StressMeasure::kMaxPrincipal: return p[2];
     case StressMeasure::kMinPrincipal: return p[0];
-    case StressMeasure::kTresca: return 0.5 * (p[2] - p[0]);
+    case StressMeasure::kTresca: return p[2] - p[0];
+    case StressMeasure::kMaxShear: return 0.5 * (p[2] - p[0]);
     case StressMeasure::kSignedVonMises: return std::abs(p[2]) >= std::abs(p[0]) ? vm : -vm;
     default: return vm;
   }

@@ -1,5 +1,5 @@
 // Scalar measures of stress tensors (docs/input-formats.md, [[points]] component): the Voigt
-// components and von Mises, signed von Mises, principal and Tresca stresses.
+// components and von Mises, signed von Mises, principal, Tresca and maximum shear stresses.
 #pragma once
 
 #include <vector>

@@ -18,7 +18,7 @@ flexstress_test(fem_tests fem/beam_frequencies_test.cpp fem/static_test.cpp fem/
                 fem/solid_element_test.cpp fem/solid_model_test.cpp fem/nafems_test.cpp fem/element_batches_test.cpp)
 target_link_libraries(fem_tests PRIVATE OpenMP::OpenMP_CXX)  # element_batches_test runs the loop in parallel
 flexstress_test(recover_tests recover/identities_test.cpp recover/axial_indicator_test.cpp recover/stiffened_beam_column_test.cpp
-                recover/solid_recovery_test.cpp)
+                recover/solid_recovery_test.cpp recover/stress_measures_test.cpp)
 add_dependencies(recover_tests flexstress-fea flexstress-sim flexstress-recover)
 flexstress_test(sim_tests sim/fourbar_reference_test.cpp sim/multibody_rigid_test.cpp sim/multibody_flexible_test.cpp
                 sim/multibody_extremes_test.cpp sim/multibody_joints_test.cpp
@@ -27,7 +27,7 @@ flexstress_test(sim_tests sim/fourbar_reference_test.cpp sim/multibody_rigid_tes
 add_dependencies(sim_tests flexstress-sim)
 flexstress_test(pipeline_tests pipeline/beam_exact_test.cpp pipeline/bad_input_test.cpp pipeline/fourbar_trajectory_test.cpp
                 pipeline/fourbar_methods_test.cpp pipeline/variants_test.cpp pipeline/fourbar_stiffening_test.cpp
-                pipeline/solid_beam_test.cpp pipeline/solid_bad_input_test.cpp)
+                pipeline/solid_beam_test.cpp pipeline/solid_bad_input_test.cpp pipeline/one_run_fea_test.cpp)
 # The tools must exist before the CLI tests run.
 add_dependencies(pipeline_tests flexstress-fea flexstress-sim flexstress-recover flexstress-beam-exact)
 

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/modes_file.h"
 #include "common/stress_file.h"
 #include "tests/support/test_support.h"
 
@@ -144,7 +145,19 @@ TEST_F(FourBarMethods, GeneralAndPlanarCaseSetsAgreeOnThePlanarScene) {
     const auto at = r.output.find("', ");
     n_cases[k] = std::stoi(r.output.substr(at + 3));
   }
-  EXPECT_EQ(n_cases[0], 4 + 2 * 8 + 2 * 2);   // planar: 8 modes, load nodes 1 and 21
+  // planar: 8 modes, a third case for each mode bent out of the plane, load nodes 1 and 21
+  const ModesData modes3d = ReadModesFile(c + "_modes.h5");
+  int bent = 0;
+  for (int i = 0; i < modes3d.n_modes(); ++i) {
+    double out = 0, all = 0;  // beyond round-off: 1e-9 of the mode's largest translation
+    for (int p = 0; p < modes3d.n_nodes(); ++p) {
+      out = std::max(out, std::abs(modes3d.Translation(i, p).z()));
+      all = std::max(all, modes3d.Translation(i, p).cwiseAbs().maxCoeff());
+    }
+    bent += out > 1e-9 * all ? 1 : 0;
+  }
+  EXPECT_GT(bent, 0);
+  EXPECT_EQ(n_cases[0], 4 + 2 * 8 + bent + 2 * 2);
   EXPECT_EQ(n_cases[1], 12 + 9 * 8 + 6 * 2);  // general, with moments
   const std::string follower = ReadText(testing::SourcePath("pipelines/fourbar/follower.toml"));
   WriteText(dir_.path("follower.toml"), follower);

@@ -217,7 +217,8 @@ TEST(Identities, PlanarAndGeneralCaseSetsAgreeOnPlanarScene) {
   const Eigen::MatrixXd a = recover::Superpose(general.influence, traj, G).mam_Pa;
   const Eigen::MatrixXd b = recover::Superpose(planar.influence, traj, G).mam_Pa;
   EXPECT_EQ(general.influence.cases.size(), 12u + 9u * 8u + 2u * 3u);
-  EXPECT_EQ(planar.influence.cases.size(), 4u + 2u * 8u + 2u * 2u);
+  // A third planar case for each mode bent out of the plane (zero in this in-plane trajectory).
+  EXPECT_EQ(planar.influence.cases.size(), 4u + 2u * 8u + (8u - in_plane.size()) + 2u * 2u);
   EXPECT_TRUE(testing::MatricesNear(a, b, 1e-9, a.cwiseAbs().maxCoeff()));
 }
 
