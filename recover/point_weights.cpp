@@ -10,6 +10,11 @@ Eigen::MatrixXd PointWeights(const ElementTable& elements, std::vector<StressPoi
   Eigen::MatrixXd G = Eigen::MatrixXd::Zero(static_cast<long>(points.size()), elements.size() * 2L * kNumResultants);
   for (size_t k = 0; k < points.size(); ++k) {
     StressPoint& p = points[k];
+    if (p.kind != PointKind::kBeamFibre) {
+      throw InputError(AtLocation(points_file, p.line, "point '" + p.name + "': " + body_kind + " '" + p.body +
+                                                          "' is a beam: a point on it is a fibre (element, xi, fibre); "
+                                                          "node, ip, at_m and component are for solid bodies"));
+    }
     const int e = elements.Index(p.element_id);
     if (e < 0) {
       throw InputError(AtLocation(points_file, p.line, "point '" + p.name + "': " + body_kind + " '" + p.body + "' has no element " +

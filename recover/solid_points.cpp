@@ -31,7 +31,9 @@ PointInfluence SolidPointInfluence(const InfluenceData& inf, const std::vector<S
       throw InputError(AtLocation(points_file, p.line, "point '" + p.name + "' on solid body '" + p.body + "': " + what));
     };
     switch (p.kind) {
-      case PointKind::kBeamFibre: fail("a beam fibre (element, xi, fibre) needs a beam body; give node, element and ip, or at_m");
+      case PointKind::kBeamFibre:
+        fail("a beam fibre (element, xi, fibre) needs a beam body; give node, element and ip, or at_m");
+        break;  // not reached: fail throws
       case PointKind::kSolidNode: {
         const int node = s.mesh.NodeIndex(p.node_id);
         if (node < 0) fail("the mesh has no node " + std::to_string(p.node_id));
