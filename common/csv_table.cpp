@@ -8,27 +8,9 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/text.h"
 
 namespace flexstress {
-namespace {
-
-std::string Trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
-std::vector<std::string> Split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  std::string cell;
-  while (std::getline(in, cell, ',')) out.push_back(Trim(cell));
-  if (!line.empty() && line.back() == ',') out.emplace_back("");
-  return out;
-}
-
-}  // namespace
 
 int CsvTable::Column(const std::string& name) const {
   for (size_t k = 0; k < columns.size(); ++k) {
@@ -76,7 +58,7 @@ CsvTable ReadCsvTable(const std::string& path) {
       if (colon != std::string::npos) t.meta.emplace_back(Trim(body.substr(0, colon)), Trim(body.substr(colon + 1)));
       continue;
     }
-    const auto cells = Split(s);
+    const auto cells = SplitCommas(s);
     if (t.columns.empty()) {
       t.columns = cells;
       continue;

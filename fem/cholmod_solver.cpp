@@ -35,6 +35,24 @@ struct CholmodSolver::Impl {
 
 namespace {
 
+// A CHOLMOD header over compressed-column arrays owned elsewhere (CHOLMOD reads them, never frees
+// them): symmetric, lower triangle used (stype -1), sorted and packed; values null for a pattern.
+cholmod_sparse LowerView(int n, int* outer, int* inner, double* values) {
+  cholmod_sparse v{};
+  v.nrow = v.ncol = static_cast<size_t>(n);
+  v.nzmax = static_cast<size_t>(outer[n]);
+  v.p = outer;
+  v.i = inner;
+  v.x = values;
+  v.stype = -1;
+  v.itype = CHOLMOD_INT;
+  v.xtype = values ? CHOLMOD_REAL : CHOLMOD_PATTERN;
+  v.dtype = CHOLMOD_DOUBLE;
+  v.sorted = 1;
+  v.packed = 1;
+  return v;
+}
+
 // FNV-1a over the pattern: a changed pattern (another support set) needs a new analysis.
 std::uint64_t PatternHash(const Eigen::SparseMatrix<double>& A) {
   std::uint64_t h = 1469598103934665603ull;
@@ -80,17 +98,7 @@ std::vector<int> NodeGraphOrdering(const Eigen::SparseMatrix<double>& A, cholmod
     }
     g_outer[static_cast<size_t>(g) + 1] = static_cast<int>(g_inner.size());
   }
-  cholmod_sparse graph{};
-  graph.nrow = graph.ncol = static_cast<size_t>(n_groups);
-  graph.nzmax = g_inner.size();
-  graph.p = g_outer.data();
-  graph.i = g_inner.data();
-  graph.stype = -1;
-  graph.itype = CHOLMOD_INT;
-  graph.xtype = CHOLMOD_PATTERN;
-  graph.dtype = CHOLMOD_DOUBLE;
-  graph.sorted = 1;
-  graph.packed = 1;
+  cholmod_sparse graph = LowerView(n_groups, g_outer.data(), g_inner.data(), nullptr);
   std::vector<int> group_perm(static_cast<size_t>(n_groups));
   if (!cholmod_metis(&graph, nullptr, 0, 0, group_perm.data(), c) || c->status < CHOLMOD_OK) return {};
   std::vector<int> perm;
@@ -118,18 +126,8 @@ void CholmodSolver::Factorize(const Eigen::SparseMatrix<double>& A_in) {
   }
   const Eigen::SparseMatrix<double>& A = A_in.isCompressed() ? A_in : compressed;
   // CHOLMOD reads A in place: stype -1 uses the lower triangle and ignores the upper (no copy).
-  cholmod_sparse view{};
-  view.nrow = view.ncol = static_cast<size_t>(n_);
-  view.nzmax = static_cast<size_t>(A.nonZeros());
-  view.p = const_cast<int*>(A.outerIndexPtr());
-  view.i = const_cast<int*>(A.innerIndexPtr());
-  view.x = const_cast<double*>(A.valuePtr());
-  view.stype = -1;
-  view.itype = CHOLMOD_INT;
-  view.xtype = CHOLMOD_REAL;
-  view.dtype = CHOLMOD_DOUBLE;
-  view.sorted = 1;
-  view.packed = 1;
+  cholmod_sparse view = LowerView(n_, const_cast<int*>(A.outerIndexPtr()), const_cast<int*>(A.innerIndexPtr()),
+                                  const_cast<double*>(A.valuePtr()));
   cholmod_common* c = &impl_->common;
   const std::uint64_t hash = PatternHash(A);
   if (!impl_->factor || hash != impl_->pattern_hash) {

@@ -10,31 +10,11 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/text.h"
 #include "fem/mesh_file.h"
 
 namespace flexstress::fem {
 namespace {
-
-std::string Upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
-std::string Trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return "";
-  const auto b = s.find_last_not_of(" \t\r");
-  return s.substr(a, b - a + 1);
-}
-
-std::vector<std::string> SplitCommas(const std::string& s) {
-  std::vector<std::string> out;
-  std::string field;
-  std::istringstream in(s);
-  while (std::getline(in, field, ',')) out.push_back(Trim(field));
-  if (!s.empty() && s.back() == ',') out.push_back("");
-  return out;
-}
 
 // A keyword line: its name and parameters (upper-cased keys, values as written).
 struct Keyword {
@@ -45,13 +25,13 @@ struct Keyword {
 Keyword ParseKeyword(const std::string& line) {
   Keyword k;
   const auto fields = SplitCommas(line.substr(1));
-  k.name = Upper(fields.empty() ? "" : fields[0]);
+  k.name = UpperCase(fields.empty() ? "" : fields[0]);
   for (size_t i = 1; i < fields.size(); ++i) {
     const auto eq = fields[i].find('=');
     if (eq == std::string::npos) {
-      k.params[Upper(fields[i])] = "";
+      k.params[UpperCase(fields[i])] = "";
     } else {
-      k.params[Upper(Trim(fields[i].substr(0, eq)))] = Trim(fields[i].substr(eq + 1));
+      k.params[UpperCase(Trim(fields[i].substr(0, eq)))] = Trim(fields[i].substr(eq + 1));
     }
   }
   return k;
@@ -107,7 +87,7 @@ class Reader {
         } else if (k.name == "ELEMENT") {
           const auto t = k.params.find("TYPE");
           if (t == k.params.end()) fail("*ELEMENT needs TYPE=");
-          const std::string type = Upper(t->second);
+          const std::string type = UpperCase(t->second);
           if (!LookupType(type, block.type)) {
             if (type.rfind("C3D", 0) == 0) {
               fail("element type " + type +
@@ -210,7 +190,7 @@ class Reader {
               if (std::isalpha(static_cast<unsigned char>(f[0])) || f[0] == '_') {
                 // A set name inside a set: its members.
                 const auto& from = block.kind == Block::kNset ? mesh_.node_sets : elsets_;
-                const auto it = from.find(Upper(f));
+                const auto it = from.find(UpperCase(f));
                 if (it == from.end()) fail("set '" + f + "' is not defined before its use");
                 ids.insert(ids.end(), it->second.begin(), it->second.end());
               } else {
@@ -281,7 +261,7 @@ class Reader {
 
   static std::string SetParam(const Keyword& k, const std::string& key) {
     const auto it = k.params.find(key);
-    return it == k.params.end() ? "" : Upper(it->second);
+    return it == k.params.end() ? "" : UpperCase(it->second);
   }
 
   MeshFile& mesh_;

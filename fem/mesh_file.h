@@ -4,7 +4,6 @@
 // Gmsh physical surface, an .inp ELSET of CPS6 faces).
 #pragma once
 
-#include <cctype>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -12,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "common/text.h"
 #include "fem/solid_shape.h"
 
 namespace flexstress::fem {
@@ -47,10 +47,7 @@ std::string SetNames(const std::map<std::string, std::vector<std::int64_t>>& set
 template <class SetMap>
 typename SetMap::const_iterator FindSet(const SetMap& sets, const std::string& name) {
   auto it = sets.find(name);
-  if (it != sets.end()) return it;
-  std::string upper = name;
-  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return sets.find(upper);
+  return it != sets.end() ? it : sets.find(UpperCase(name));
 }
 
 }  // namespace flexstress::fem

@@ -53,6 +53,11 @@ TEST_F(SolidBadInput, UnsupportedElementType) {
                 dir.path("mesh.inp") + ":14: element type C3D15 is not supported");
 }
 
+TEST_F(SolidBadInput, DuplicateElementId) {
+  ExpectRefused(kModel, ReplaceFirst(kDeck, "2, 2, 9, 10, 3, 6, 11, 12, 7", "1, 2, 9, 10, 3, 6, 11, 12, 7"),
+                dir.path("mesh.inp") + ":16: element 1 is defined twice");
+}
+
 TEST_F(SolidBadInput, InvertedElement) {
   ExpectRefused(kModel, ReplaceFirst(kDeck, "2, 2, 9, 10, 3, 6, 11, 12, 7", "2, 6, 11, 12, 7, 2, 9, 10, 3"),
                 dir.path("mesh.inp") + ":16: element 2 (hex8) is inverted or degenerate");
