@@ -35,6 +35,11 @@ add_test(NAME pipeline.incremental_reruns
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/incremental_test.sh ${CMAKE_BINARY_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# The four-bar with a solid coupler, end to end against the beam coupler (needs gmsh).
+add_test(NAME pipeline.fourbar_solid
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/fourbar_solid_test.sh ${CMAKE_BINARY_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # Solid elements against CalculiX on the same Gmsh meshes (needs ccx, gmsh, python3-h5py: scripts/install-deps).
 add_test(NAME solid.calculix_reference
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/solid/ccx_compare_test.py ${CMAKE_BINARY_DIR}/bin
