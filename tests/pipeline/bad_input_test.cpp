@@ -107,6 +107,22 @@ TEST_F(BadInput, FingerprintMismatch) {
   EXPECT_FALSE(FileExists(dir.path("out.csv")));
 }
 
+TEST_F(BadInput, SolidPointOnABeam) {
+  // A point with a solid's keys (node, component) on a beam body: named as such, not as a missing element.
+  ASSERT_EQ(RunTool("flexstress-fea", "influence -q --model " + dir.path("beam.toml") + " --modes " + dir.path("modes.h5") +
+                                          " -o " + dir.path("infl.h5")).exit_code, 0);
+  WriteText(dir.path("scene.toml"),
+            "[time]\nt_end_s = 0.01\noutput_step_s = 0.001\n[[bodies]]\nname = \"beam\"\n"
+            "type = \"flexible\"\nground_fixed = true\nmodes_file = \"modes.h5\"\n[[loads]]\nname = \"P\"\nbody = \"beam\"\nnode = 3\ndirection = [0, -1, 0]\n"
+            "history = \"step\"\n");
+  ASSERT_EQ(RunTool("flexstress-sim", "-q --scene " + dir.path("scene.toml") + " -o " + dir.path("traj.h5")).exit_code, 0);
+  WriteText(dir.path("points.toml"), "[[points]]\nname = \"p\"\nbody = \"beam\"\nnode = 3\ncomponent = \"vonmises\"\n");
+  const auto r = RunTool("flexstress-recover", "-q --trajectory " + dir.path("traj.h5") + " --influence " + dir.path("infl.h5") +
+                                                   " --points " + dir.path("points.toml") + " -o " + dir.path("out.h5"));
+  ExpectFailure(r, dir.path("points.toml") + ":1: point 'p': ", dir.path("out.h5"));
+  EXPECT_NE(r.output.find("is a beam: a point on it is a fibre (element, xi, fibre)"), std::string::npos) << r.output;
+}
+
 TEST_F(BadInput, NanInLoadTable) {
   WriteText(dir.path("load.csv"), "t_s,value\n0,0\n0.005,nan\n0.01,1\n");
   WriteText(dir.path("scene.toml"),
