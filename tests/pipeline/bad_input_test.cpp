@@ -38,6 +38,14 @@ class BadInput : public ::testing::Test {
     return RunTool("flexstress-fea", "modes -q --model " + model + " -o " + dir.path("out.h5"));
   }
   std::string ReadTextOf(const std::string& name) { return testing::ReadText(dir.path(name)); }
+  // traj.h5: the ground-fixed beam of modes.h5 under a step load at node 3; the exit code of sim.
+  int SimulateStepLoad() {
+    WriteText(dir.path("scene.toml"),
+              "[time]\nt_end_s = 0.01\noutput_step_s = 0.001\n[[bodies]]\nname = \"beam\"\n"
+              "type = \"flexible\"\nground_fixed = true\nmodes_file = \"modes.h5\"\n[[loads]]\nname = \"P\"\nbody = \"beam\"\n"
+              "node = 3\ndirection = [0, -1, 0]\nhistory = \"step\"\n");
+    return RunTool("flexstress-sim", "-q --scene " + dir.path("scene.toml") + " -o " + dir.path("traj.h5")).exit_code;
+  }
   TempDir dir;
 };
 
@@ -94,11 +102,7 @@ TEST_F(BadInput, FingerprintMismatch) {
   ASSERT_EQ(RunTool("flexstress-fea", "modes -q --model " + other + " -o " + dir.path("modes2.h5")).exit_code, 0);
   ASSERT_EQ(RunTool("flexstress-fea", "influence -q --model " + other + " --modes " + dir.path("modes2.h5") + " -o " +
                                           dir.path("infl2.h5")).exit_code, 0);
-  WriteText(dir.path("scene.toml"),
-            "[time]\nt_end_s = 0.01\noutput_step_s = 0.001\n[[bodies]]\nname = \"beam\"\n"
-            "type = \"flexible\"\nground_fixed = true\nmodes_file = \"modes.h5\"\n[[loads]]\nname = \"P\"\nbody = \"beam\"\nnode = 3\ndirection = [0, -1, 0]\n"
-            "history = \"step\"\n");
-  ASSERT_EQ(RunTool("flexstress-sim", "-q --scene " + dir.path("scene.toml") + " -o " + dir.path("traj.h5")).exit_code, 0);
+  ASSERT_EQ(SimulateStepLoad(), 0);
   WriteText(dir.path("points.toml"), "[[points]]\nname = \"mid\"\nbody = \"beam\"\nelement = 2\nxi = 1.0\nfibre = \"top\"\n");
   const auto r = RunTool("flexstress-recover", "-q --trajectory " + dir.path("traj.h5") + " --influence " +
                                                    dir.path("infl2.h5") + " --points " + dir.path("points.toml") + " -o " +
@@ -111,11 +115,7 @@ TEST_F(BadInput, SolidPointOnABeam) {
   // A point with a solid's keys (node, component) on a beam body: named as such, not as a missing element.
   ASSERT_EQ(RunTool("flexstress-fea", "influence -q --model " + dir.path("beam.toml") + " --modes " + dir.path("modes.h5") +
                                           " -o " + dir.path("infl.h5")).exit_code, 0);
-  WriteText(dir.path("scene.toml"),
-            "[time]\nt_end_s = 0.01\noutput_step_s = 0.001\n[[bodies]]\nname = \"beam\"\n"
-            "type = \"flexible\"\nground_fixed = true\nmodes_file = \"modes.h5\"\n[[loads]]\nname = \"P\"\nbody = \"beam\"\nnode = 3\ndirection = [0, -1, 0]\n"
-            "history = \"step\"\n");
-  ASSERT_EQ(RunTool("flexstress-sim", "-q --scene " + dir.path("scene.toml") + " -o " + dir.path("traj.h5")).exit_code, 0);
+  ASSERT_EQ(SimulateStepLoad(), 0);
   WriteText(dir.path("points.toml"), "[[points]]\nname = \"p\"\nbody = \"beam\"\nnode = 3\ncomponent = \"vonmises\"\n");
   const auto r = RunTool("flexstress-recover", "-q --trajectory " + dir.path("traj.h5") + " --influence " + dir.path("infl.h5") +
                                                    " --points " + dir.path("points.toml") + " -o " + dir.path("out.h5"));
