@@ -1,0 +1,2 @@
+// placeholder: filled by the fatigue work
+#include <gtest/gtest.h>
