@@ -26,6 +26,8 @@ find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(toml11 3.7 REQUIRED CONFIG)
 find_package(Spectra 1.0 REQUIRED CONFIG)  # sparse shift-invert Lanczos for the modes of large models
 find_package(OpenMP REQUIRED)  # GCC's: element loops on all cores (fem/element_batches.h)
+set(BLA_VENDOR OpenBLAS)
+find_package(BLAS REQUIRED)  # recover's products through dgemm (recover/gemm.h)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(FLEXSTRESS_NAN_INIT)

@@ -13,6 +13,7 @@ void WriteElementTable(H5Writer& w, const std::string& group, const ElementTable
   w.Matrix(group + "/section", t.section, "");
   w.Attr(group + "/section", "columns", "E_Pa, A_m2, Iy_m4, Iz_m4, y_extreme_m, z_extreme_m");
   if (t.length_m.size()) w.Vector(group + "/element_length_m", t.length_m, "m");
+  if (!t.end_node_ids.empty()) w.Ints(group + "/element_end_node_ids", t.end_node_ids);
 }
 
 ElementTable ReadElementTable(const H5Reader& r, const std::string& group, bool lengths_required) {
@@ -29,6 +30,7 @@ ElementTable ReadElementTable(const H5Reader& r, const std::string& group, bool 
     }
   }
   if (lengths_required || r.Exists(group + "/element_length_m")) t.length_m = r.Vector(group + "/element_length_m", n);
+  if (r.Exists(group + "/element_end_node_ids")) t.end_node_ids = r.Ints(group + "/element_end_node_ids", 2 * n);
   return t;
 }
 

@@ -30,6 +30,9 @@ struct ElementTable {
   std::vector<std::int64_t> ids;  ///< (n_el)
   Eigen::MatrixXd section;        ///< (n_el x 6), see SectionColumn
   Eigen::VectorXd length_m;       ///< (n_el); empty in influence files written before it existed
+  /// (2 n_el) node ids of each element's first and second end; empty in files written before it
+  /// existed (the hot-spot scan then ranks elements instead of nodes).
+  std::vector<std::int64_t> end_node_ids;
 
   int size() const { return static_cast<int>(ids.size()); }
   /// Index of an element id, or -1.

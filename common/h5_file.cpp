@@ -122,6 +122,26 @@ void H5Writer::Matrix(const std::string& path, const Eigen::Ref<const Eigen::Mat
   if (!unit.empty()) Attr(path, "unit", unit);
 }
 
+void H5Writer::CreateFloatRows(const std::string& path, long rows, long cols, const std::string& unit) {
+  hsize_t dims[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(cols)};
+  Handle space(H5Screate_simple(2, dims, nullptr), H5Sclose);
+  Handle ds(H5Dcreate2(file_, path.c_str(), H5T_IEEE_F32LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+            H5Dclose);
+  if (!ds.ok()) throw InputError(path_ + ": cannot create dataset '" + path + "'");
+  if (!unit.empty()) Attr(path, "unit", unit);
+}
+
+void H5Writer::WriteFloatRow(const std::string& path, long row, const Eigen::Ref<const Eigen::VectorXd>& values) {
+  Handle ds(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!ds.ok()) throw InputError(path_ + ": no dataset '" + path + "'");
+  Handle space(H5Dget_space(ds.get()), H5Sclose);
+  const Eigen::VectorXf row_values = values.cast<float>();
+  Handle memory(RowBlockSpace(1, values.size()), H5Sclose);
+  SelectRows(space.get(), row, 1, values.size());
+  Check(H5Dwrite(ds.get(), H5T_NATIVE_FLOAT, memory.get(), space.get(), H5P_DEFAULT, row_values.data()), path_,
+        "writing '" + path + "'");
+}
+
 void H5Writer::Vector(const std::string& path, const Eigen::Ref<const Eigen::VectorXd>& v, const std::string& unit) {
   hsize_t dims[1] = {static_cast<hsize_t>(v.size())};
   Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);

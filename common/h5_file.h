@@ -32,6 +32,10 @@ class H5Writer {
   void Attr(const std::string& object, const std::string& name, const std::string& value);
   void Attr(const std::string& object, const std::string& name, double value);
   void AttrInt(const std::string& object, const std::string& name, std::int64_t value);
+  /// A (rows x cols) single-precision dataset written one row at a time (field series, streamed
+  /// as they are computed: nothing holds the whole series).
+  void CreateFloatRows(const std::string& path, long rows, long cols, const std::string& unit);
+  void WriteFloatRow(const std::string& path, long row, const Eigen::Ref<const Eigen::VectorXd>& values);
   /// Flushes and closes; errors surface here rather than in the destructor.
   void Close();
 

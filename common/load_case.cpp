@@ -83,10 +83,16 @@ double InertiaCaseCoefficient(const LoadCase& lc, const FrameTerms& x) {
 }
 
 Eigen::MatrixXd CaseCoefficients(const std::vector<LoadCase>& cases, const BodyTrajectory& body) {
-  const long n_t = body.rdd.rows();
-  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(static_cast<long>(cases.size()), n_t);
+  Eigen::MatrixXd L;
+  CaseCoefficients(cases, body, 0, body.rdd.rows(), L);
+  return L;
+}
+
+void CaseCoefficients(const std::vector<LoadCase>& cases, const BodyTrajectory& body, long first_step, long n_steps,
+                      Eigen::MatrixXd& L) {
+  L.resize(static_cast<long>(cases.size()), n_steps);
   FrameTerms x;
-  for (long t = 0; t < n_t; ++t) {
+  for (long t = first_step; t < first_step + n_steps; ++t) {
     x.rdd = body.rdd.row(t).transpose();
     x.w = body.w.row(t).transpose();
     x.wd = body.wd.row(t).transpose();
@@ -104,10 +110,9 @@ Eigen::MatrixXd CaseCoefficients(const std::vector<LoadCase>& cases, const BodyT
           value += lc.kind == CaseKind::kNodalForce ? a.force_N(t, lc.component) : a.moment_Nm(t, lc.component);
         }
       }
-      L(static_cast<long>(ci), t) = value;
+      L(static_cast<long>(ci), t - first_step) = value;
     }
   }
-  return L;
 }
 
 std::vector<LoadCase> BuildCaseSet(CaseSet set, int n_modes, bool gravity, const std::vector<std::int64_t>& load_nodes,

@@ -79,6 +79,10 @@ double InertiaCaseCoefficient(const LoadCase& c, const FrameTerms& x);
 /// Coefficients of all `cases` at all steps of `body`: (n_cases x n_t). Cases whose mode index
 /// is >= the body's modes get coefficient 0 (the simulation did not use that mode).
 Eigen::MatrixXd CaseCoefficients(const std::vector<LoadCase>& cases, const BodyTrajectory& body);
+/// The same for the steps [first_step, first_step + n_steps) into `L` (n_cases x n_steps), which
+/// is resized only when its shape changes (recover reuses it chunk after chunk).
+void CaseCoefficients(const std::vector<LoadCase>& cases, const BodyTrajectory& body, long first_step, long n_steps,
+                      Eigen::MatrixXd& L);
 
 /// The cases of `set`: `gravity` adds the translational rigid cases to the fixed set; force (and
 /// with `moments`, moment) cases for each load node. `planar_model`: the body model has in-plane

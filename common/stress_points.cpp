@@ -18,6 +18,15 @@ const char* const kMeasureNames[] = {"sxx", "syy", "szz", "sxy", "syz", "szx", "
 
 const char* StressMeasureName(StressMeasure m) { return kMeasureNames[static_cast<int>(m)]; }
 
+StressMeasure ParseMeasure(const std::string& name) {
+  std::string all;
+  for (size_t k = 0; k < std::size(kMeasureNames); ++k) {
+    if (name == kMeasureNames[k]) return static_cast<StressMeasure>(k);
+    all += (k ? ", " : "") + std::string(kMeasureNames[k]);
+  }
+  throw InputError("--criterion: unknown measure '" + name + "' (expected one of " + all + ")");
+}
+
 std::vector<StressPoint> LoadStressPoints(const std::string& path, const std::vector<TomlOverride>& overrides) {
   TomlTable root = TomlTable::ParseFile(path, overrides);
   std::vector<StressPoint> points;

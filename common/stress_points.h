@@ -33,6 +33,8 @@ enum class StressMeasure {
   kMaxShear,        ///< maximum shear stress, (s1 - s3) / 2
 };
 const char* StressMeasureName(StressMeasure m);  ///< "sxx", ..., "vonmises", "signed_vonmises", ...
+/// The measure named `name`. @throws InputError listing the names.
+StressMeasure ParseMeasure(const std::string& name);
 
 struct StressPoint {
   std::string name;

@@ -293,6 +293,9 @@ InfluenceSummary WriteInfluence(const fem::BodyModel& model, const ModesData& mo
     d.elements.section.resize(n_el, kNumSectionColumns);
     d.elements.length_m.resize(n_el);
     for (int e = 0; e < n_el; ++e) {
+      for (int end = 0; end < 2; ++end) {
+        d.elements.end_node_ids.push_back(model.mesh.node_ids[static_cast<size_t>(model.mesh.elements[static_cast<size_t>(e)].nodes[static_cast<size_t>(end)])]);
+      }
       d.elements.length_m[e] = model.ElementLength(e);
       const fem::Section& sec = model.SectionOf(e);
       d.elements.section.row(e) << model.MaterialOf(e).E_Pa, sec.A_m2, sec.Iy_m4, sec.Iz_m4, sec.y_extreme_m, sec.z_extreme_m;

@@ -27,11 +27,17 @@ int DoMain(int argc, char** argv) {
   app.add_option("--trajectory", o.trajectory_path, "trajectory: HDF5 from flexstress-sim or external CSV (.csv)")
       ->required();
   app.add_option("--influence", o.influence_paths, "influence file (one per modal or rigid body with points)");
-  app.add_option("--points", o.points_path, "stress-point TOML file")->required();
+  app.add_option("--points", o.points_path, "stress-point TOML file (optional with --hotspots)");
   app.add_option("--set", o.overrides, "PATH=VALUE: override a key of the points file (docs/input-formats.md §1)");
   app.add_option("-o,--output", o.output_path, "stress file to write (HDF5)")->required();
   app.add_option("--csv", o.csv_path, "also write the stress histories as CSV");
   app.add_option("--methods", methods, "comma-separated: mam, mdm, nodal (default: mam,mdm, or nodal on nodal beams)");
+  app.add_option("--hotspots", o.hotspots, "N: scan every node (solids) or element end (frames) and add the top N of each body");
+  app.add_option("--criterion", o.criterion, "measure the hot-spot scan and field output use (default vonmises)");
+  app.add_option("--field", o.field_path, "FILE.xdmf: the criterion on the solid meshes over time, for ParaView (data in FILE.h5)");
+  app.add_option("--field-every", o.field_every, "steps between field frames (default: about 200 frames)");
+  app.add_option("--fatigue", o.fatigue_path, "TOML with a [fatigue] table: rainflow, S-N curve, Miner damage (docs/fatigue.md)");
+  app.add_option("--chunk-steps", o.chunk_steps, "steps per superposition chunk (default: by a 64 MiB working budget)");
   app.add_flag("-q,--quiet", o.quiet, "no progress on stderr");
   try {
     app.parse(argc, argv);

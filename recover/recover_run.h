@@ -28,6 +28,13 @@ struct RecoverOptions {
   /// Empty: by the bodies' kinds (mam and mdm on modal and rigid bodies, mam_kg and mdm when a
   /// body was integrated stiffened, nodal on nodal beams).
   std::vector<Method> methods;
+  /// Hot spots (0: none): the top N of every body with an influence file, by `criterion`.
+  int hotspots = 0;
+  std::string criterion = "vonmises";  ///< a StressMeasureName
+  std::string field_path;              ///< XDMF field output (solid bodies), data beside it in .h5
+  long field_every = 0;                ///< steps between field frames (0: about 200 frames)
+  std::string fatigue_path;            ///< TOML with a [fatigue] table (docs/fatigue.md)
+  long chunk_steps = 0;                ///< steps per superposition chunk (0: by the memory budget)
   bool quiet = false;
   void Validate() const;
   std::string Describe() const;
@@ -36,6 +43,7 @@ struct RecoverOptions {
 struct BodyResidual {
   std::string body;
   double equilibrium_residual = 0;
+  long worst_step = 0;
   bool supports_are_real = false;
 };
 
@@ -46,6 +54,12 @@ struct RecoverSummary {
   std::vector<BodyResidual> residuals;  ///< modal and rigid bodies with points
   std::vector<std::pair<std::string, AxialIndicator>> axial;  ///< per body with points
   std::vector<std::pair<std::string, ModelAdequacy>> adequacy;  ///< per modal or rigid body with points
+  /// MAM - MDM: the point with the largest difference relative to its MAM range.
+  std::string mam_mdm_point;
+  double mam_mdm_ratio = 0, mam_mdm_time_s = 0;
+  /// Fatigue: the largest Palmgren-Miner damage, at which point and by which method.
+  std::string damage_point, damage_method;
+  double max_damage = -1;
   double seconds = 0;
   SummaryRecord Record() const;
 };

@@ -1,6 +1,8 @@
 // Solid stress points.
 #include "recover/solid_points.h"
 
+#include <cmath>
+
 #include "common/error.h"
 #include "fem/solid_stress.h"
 
@@ -14,6 +16,15 @@ Eigen::MatrixXd InsideElement(const SolidMeshTable& mesh, int e, const Eigen::Ve
   Eigen::MatrixXd De(3 * static_cast<long>(nodes.size()), D.cols());
   for (size_t a = 0; a < nodes.size(); ++a) De.middleRows(3 * static_cast<long>(a), 3) = D.middleRows(3L * nodes[a], 3);
   return fem::StressOperator(mesh, e, xi) * De;
+}
+
+// The node within 1e-9 of the mesh size of x, or -1.
+int NodeAt(const SolidMeshTable& mesh, const Eigen::Vector3d& x) {
+  if (mesh.node_xyz_m.rows() == 0) return -1;
+  const double size = (mesh.node_xyz_m.colwise().maxCoeff() - mesh.node_xyz_m.colwise().minCoeff()).norm();
+  Eigen::Index best = 0;
+  const double d = (mesh.node_xyz_m.rowwise() - x.transpose()).rowwise().squaredNorm().minCoeff(&best);
+  return std::sqrt(d) <= 1e-9 * size ? static_cast<int>(best) : -1;
 }
 
 }  // namespace
@@ -55,6 +66,14 @@ PointInfluence SolidPointInfluence(const InfluenceData& inf, const std::vector<S
         break;
       }
       case PointKind::kSolidCoordinates: {
+        // Coordinates on a mesh node give that node's (averaged) stress, as a node id would:
+        // a point and the hot spot or field value at the same place must agree.
+        const int node = NodeAt(s.mesh, p.at_m);
+        if (node >= 0) {
+          out.cases.middleRows(6 * k, 6) = s.case_node_stress.middleRows(6L * node, 6);
+          out.modes.middleRows(6 * k, 6) = s.modal_node_stress.middleRows(6L * node, 6);
+          break;
+        }
         const fem::MeshLocation at = fem::LocatePoint(s.mesh, p.at_m);
         if (at.element < 0) {
           fail("(" + std::to_string(p.at_m.x()) + ", " + std::to_string(p.at_m.y()) + ", " + std::to_string(p.at_m.z()) +

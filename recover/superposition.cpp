@@ -1,6 +1,7 @@
 // Superposition: stress = (G S) L(t) with the damping term of METHOD.md §5, and MDM = (G s) a(t).
 #include "recover/superposition.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -8,6 +9,7 @@
 
 #include "common/error.h"
 #include "common/load_case.h"
+#include "recover/chunked_superposition.h"
 
 namespace flexstress::recover {
 
@@ -126,41 +128,37 @@ BodyStress Superpose(const InfluenceData& inf, const BodyTrajectory& body, const
   return Superpose(inf, body, PointInfluence{G * inf.case_resultants, G * inf.modal_resultants});
 }
 
-BodyStress Superpose(const InfluenceData& inf, const BodyTrajectory& body, const PointInfluence& p) {
-  const int m = body.n_modes();
-  const Eigen::MatrixXd L = CaseCoefficients(inf.cases, body);  // (n_cases x n_t)
-  const Eigen::MatrixXd& S_points = p.cases;                     // (rows x n_cases)
-  const Eigen::MatrixXd s_modal = p.modes.leftCols(m);           // (rows x m)
+BodyStress Superpose(const InfluenceData& inf, const BodyTrajectory& body, const PointInfluence& p, long chunk_steps) {
+  const long n_t = body.rdd.rows(), rows = p.cases.rows();
   BodyStress out;
-  out.mam_Pa = (S_points * L).transpose();
-  Eigen::MatrixXd L_static = L;
-  for (size_t c = 0; c < inf.cases.size(); ++c) {
-    const CaseKind k = inf.cases[c].kind;
-    if (k != CaseKind::kRigid && k != CaseKind::kNodalForce && k != CaseKind::kNodalMoment) L_static.row(static_cast<long>(c)).setZero();
+  out.mam_Pa.resize(n_t, rows);
+  out.mdm_Pa.resize(n_t, rows);
+  out.static_Pa.resize(n_t, rows);
+  out.residual_per_step.resize(n_t);
+  Eigen::VectorXd applied(n_t);
+  ChunkedSuperposition chunks(inf, body);
+  const long chunk = chunk_steps > 0 ? std::min(chunk_steps, std::max<long>(n_t, 1)) : ChunkSteps(rows, 3, n_t);
+  Eigen::MatrixXd block(rows, chunk);  // (rows x steps): reused for each product, then transposed out
+  for (long t0 = 0; t0 < n_t; t0 += chunk) {
+    const long n = std::min(chunk, n_t - t0);
+    chunks.Load(t0, n);
+    auto b = block.leftCols(n);
+    chunks.Mam(p.cases, p.modes, b);
+    out.mam_Pa.middleRows(t0, n) = b.transpose();
+    chunks.Mdm(p.modes, b);
+    out.mdm_Pa.middleRows(t0, n) = b.transpose();
+    chunks.QuasiStatic(p.cases, b);
+    out.static_Pa.middleRows(t0, n) = b.transpose();
+    chunks.Equilibrium(out.residual_per_step.segment(t0, n), applied.segment(t0, n));
   }
-  out.static_Pa = (S_points * L_static).transpose();
-  out.mdm_Pa = body.a * s_modal.transpose();
-  if (m > 0) {
-    // Modal damping force as quasi-static load: -sum_i s_i 2 zeta_i ad_i / w_i.
-    const Eigen::VectorXd c = (2.0 * body.damping_ratio.array() / inf.omega_rad_s.head(m).array()).matrix();
-    out.mam_Pa -= body.ad * c.asDiagonal() * s_modal.transpose();
+  // Residual against the run's largest applied load: a quiet instant must not look unbalanced.
+  const double applied_max = n_t > 0 ? applied.maxCoeff() : 0.0;
+  if (applied_max > 0) {
+    out.residual_per_step /= applied_max;
+  } else {
+    out.residual_per_step.setZero();
   }
-  // Equilibrium residual: reactions of the superposed load against the largest applied load,
-  // taken as the largest joint force or the net inertia force of the body.
-  const Eigen::MatrixXd R = inf.case_reactions * L;
-  double applied = 0;
-  Eigen::MatrixXd inertia_net = Eigen::MatrixXd::Zero(3, L.cols());
-  for (size_t c = 0; c < inf.cases.size(); ++c) {
-    const auto kind = inf.cases[c].kind;
-    if (kind == CaseKind::kNodalForce || kind == CaseKind::kNodalMoment) {
-      applied = std::max(applied, L.row(static_cast<long>(c)).cwiseAbs().maxCoeff());
-    } else {
-      inertia_net += inf.case_net_force.col(static_cast<long>(c)) * L.row(static_cast<long>(c));
-    }
-  }
-  if (L.cols() > 0) applied = std::max(applied, inertia_net.colwise().norm().maxCoeff());
-  const double reaction = R.size() > 0 ? R.cwiseAbs().maxCoeff() : 0.0;
-  out.equilibrium_residual = applied > 0 ? reaction / applied : 0.0;
+  out.equilibrium_residual = n_t > 0 ? out.residual_per_step.maxCoeff() : 0.0;
   return out;
 }
 

@@ -19,6 +19,8 @@ struct BodyStress {
   /// without the deformation inertia and damping (what QSR would give on this trajectory).
   Eigen::MatrixXd static_Pa;
   double equilibrium_residual = 0;  ///< max |support reaction| / max |applied load| (METHOD.md §4)
+  /// (n_t) each step's largest support reaction over the run's largest applied load.
+  Eigen::VectorXd residual_per_step;
 };
 
 /// Checks that `body` and `inf` belong together: fingerprint, mode count, frequencies, a load
@@ -29,8 +31,8 @@ void CheckCompatible(const BodyTrajectory& body, const std::string& trajectory_f
                      const std::string& influence_file);
 
 /// MAM and MDM stresses of the point influence `p` (its rows: one per beam point, six per solid
-/// point): (n_t x rows) each.
-BodyStress Superpose(const InfluenceData& inf, const BodyTrajectory& body, const PointInfluence& p);
+/// point): (n_t x rows) each, computed in chunks of `chunk_steps` steps (0: ChunkSteps).
+BodyStress Superpose(const InfluenceData& inf, const BodyTrajectory& body, const PointInfluence& p, long chunk_steps = 0);
 /// Frames: the same with weights `G` on the element-end resultants (from PointWeights, or
 /// AxialForceRows for the axial force itself).
 BodyStress Superpose(const InfluenceData& inf, const BodyTrajectory& body, const Eigen::MatrixXd& G);

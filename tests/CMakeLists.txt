@@ -18,7 +18,8 @@ flexstress_test(fem_tests fem/beam_frequencies_test.cpp fem/static_test.cpp fem/
                 fem/solid_element_test.cpp fem/solid_model_test.cpp fem/nafems_test.cpp fem/element_batches_test.cpp)
 target_link_libraries(fem_tests PRIVATE OpenMP::OpenMP_CXX)  # element_batches_test runs the loop in parallel
 flexstress_test(recover_tests recover/identities_test.cpp recover/axial_indicator_test.cpp recover/stiffened_beam_column_test.cpp
-                recover/solid_recovery_test.cpp recover/stress_measures_test.cpp recover/fatigue_test.cpp)
+                recover/solid_recovery_test.cpp recover/stress_measures_test.cpp recover/fatigue_test.cpp
+                recover/full_field_test.cpp)
 add_dependencies(recover_tests flexstress-fea flexstress-sim flexstress-recover)
 flexstress_test(sim_tests sim/fourbar_reference_test.cpp sim/multibody_rigid_test.cpp sim/multibody_flexible_test.cpp
                 sim/multibody_extremes_test.cpp sim/multibody_joints_test.cpp
@@ -56,4 +57,10 @@ set_tests_properties(recover.external_trajectory PROPERTIES TIMEOUT 300)
 # The history plot (scripts/plot_stress.py) on a stress file written by flexstress-recover.
 add_test(NAME recover.plot_stress
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/recover/plot_stress_test.py ${CMAKE_BINARY_DIR}/bin
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# recover's hot spots, fatigue damage (against an independent rainflow count), diagnostics and
+# refusals, end to end on the beam example.
+add_test(NAME recover.outputs
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/recover/recover_outputs_test.py ${CMAKE_BINARY_DIR}/bin
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
