@@ -93,7 +93,7 @@ void FieldFileWriter::Commit() {
           << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << data << ":/" << name << "/xyz_m</DataItem>\n"
           << "     </Geometry>\n"
           << "     <Attribute Name=\"" << quantity_ << "_Pa\" AttributeType=\"Scalar\" Center=\"Node\">\n"
-          << "      <DataItem ItemType=\"HyperSlab\" Dimensions=\"1 " << b.n_nodes << "\" Type=\"HyperSlab\">\n"
+          << "      <DataItem ItemType=\"HyperSlab\" Dimensions=\"" << b.n_nodes << "\" Type=\"HyperSlab\">\n"
           << "       <DataItem Dimensions=\"3 2\" Format=\"XML\">" << f << " 0 1 1 1 " << b.n_nodes << "</DataItem>\n"
           << "       <DataItem Dimensions=\"" << times_s_.size() << " " << b.n_nodes
           << "\" NumberType=\"Float\" Precision=\"4\" Format=\"HDF\">" << data << ":/" << name << "/" << quantity_

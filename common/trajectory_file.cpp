@@ -1,10 +1,14 @@
 // Trajectory file reading and writing.
 #include "common/trajectory_file.h"
 
+#include <cmath>
+
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "common/format.h"
 #include "common/h5_file.h"
 #include "common/id_index.h"
+#include "common/trajectory_csv.h"
 
 namespace flexstress {
 
@@ -32,7 +36,17 @@ void ValidateTrajectory(const TrajectoryData& t, const std::string& file) {
       throw InputError(file + ": " + what + ": expected shape (" + std::to_string(n) + " x " + std::to_string(cols) +
                        "), got (" + std::to_string(m.rows()) + " x " + std::to_string(m.cols()) + ")");
     }
-    if (!m.allFinite()) throw InputError(file + ": " + what + ": contains NaN or Inf");
+    if (!m.allFinite()) {
+      for (long k = 0; k < m.rows(); ++k) {
+        for (long c = 0; c < m.cols(); ++c) {
+          if (!std::isfinite(m(k, c))) {
+            throw InputError(file + ": " + what + ": non-finite value " + FormatNumber(m(k, c), "%g") + " at step " +
+                             std::to_string(k) + " (t = " + FormatNumber(t.time_s[k], "%.9g") + " s), column " +
+                             std::to_string(c));
+          }
+        }
+      }
+    }
   };
   for (const auto& b : t.bodies) {
     const std::string p = "body '" + b.name + "' ";
@@ -167,13 +181,22 @@ TrajectoryData ReadTrajectoryFile(const std::string& path) {
     } else if (kind == "rigid" || kind == "flexible") {
       b.rdd = r.Matrix(g + "/rdd", n, 3);
       b.w = r.Matrix(g + "/w", n, 3);
-      b.wd = r.Matrix(g + "/wd", n, 3);
       b.g = r.Matrix(g + "/g", n, 3);
       b.a = r.Matrix(g + "/a", n);
-      b.ad = r.Matrix(g + "/ad", n, b.a.cols());
-      b.add = r.Matrix(g + "/add", n, b.a.cols());
-      b.damping_ratio = r.Vector(g + "/damping_ratio", b.a.cols());
-      b.omega_rad_s = r.Vector(g + "/omega_rad_s", b.a.cols());
+      const long m = b.a.cols();
+      if (m > 0 && b.fingerprint.empty()) {
+        r.Fail(g, "attribute 'fingerprint' is empty, but the body has " + std::to_string(m) +
+                      " modal coordinates: copy the fingerprint of the modes file (h5dump -a /fingerprint modes.h5)");
+      }
+      // wd, ad and add may be left out by other programs: derived from w and a below, with a warning.
+      const bool have_wd = r.Exists(g + "/wd"), have_ad = m == 0 || r.Exists(g + "/ad");
+      const bool have_add = m == 0 || r.Exists(g + "/add");
+      if (have_wd) b.wd = r.Matrix(g + "/wd", n, 3);
+      b.ad = have_ad && m > 0 ? r.Matrix(g + "/ad", n, m) : Eigen::MatrixXd(n, m);
+      b.add = have_add && m > 0 ? r.Matrix(g + "/add", n, m) : Eigen::MatrixXd(n, m);
+      b.damping_ratio = r.Vector(g + "/damping_ratio", m);
+      b.omega_rad_s = r.Vector(g + "/omega_rad_s", m);
+      DeriveMissingRates(t.time_s, path, "datasets", !have_wd, !have_ad, !have_add, &b);
     } else {
       r.Fail(g, "kind is '" + kind + "', expected rigid, flexible or nodal_beam");
     }

@@ -10,7 +10,9 @@ namespace flexstress::recover {
 long ChunkSteps(long rows, int products, long n_steps) {
   const double bytes_per_step = 8.0 * static_cast<double>(std::max<long>(rows, 1)) * std::max(products, 1);
   const long by_budget = static_cast<long>(kChunkBudgetMiB * 1024 * 1024 / bytes_per_step);
-  return std::max<long>(1, std::min(n_steps, std::max<long>(16, by_budget)));
+  // At most kMaxChunkSteps: the chunk's coefficients (cases + modes per step) must stay small too,
+  // and dgemm is as fast on 4096 columns as on a million.
+  return std::max<long>(1, std::min({n_steps, kMaxChunkSteps, std::max<long>(16, by_budget)}));
 }
 
 ChunkedSuperposition::ChunkedSuperposition(const InfluenceData& inf, const BodyTrajectory& body)

@@ -13,9 +13,11 @@ namespace flexstress::recover {
 
 /// Working memory for one chunk's products (MiB); the chunk length follows from it and the rows.
 inline constexpr double kChunkBudgetMiB = 64.0;
+inline constexpr long kMaxChunkSteps = 4096;
 
 /// Steps per chunk for `rows` influence rows and `products` products per chunk, so that the
-/// chunk's outputs stay within kChunkBudgetMiB (at least 16 steps, at most n_steps).
+/// chunk's outputs stay within kChunkBudgetMiB (at least 16 steps, at most kMaxChunkSteps and
+/// n_steps).
 long ChunkSteps(long rows, int products, long n_steps);
 
 class ChunkedSuperposition {

@@ -1,6 +1,9 @@
 // Model adequacy: deflection, rotation, axial force, modal truncation and the dynamic part.
 #include "recover/model_adequacy.h"
 
+#include "recover/chunked_superposition.h"
+#include "recover/gemm.h"
+
 #include "common/format.h"
 
 namespace flexstress::recover {
@@ -30,10 +33,18 @@ ModelAdequacy AssessModel(const InfluenceData& inf, const BodyTrajectory& body, 
   if (m > 0 && inf.mode_shapes.size()) {
     // The elastic displacement of every node at every step, from the modal coordinates.
     const int nd = DofsPerNode(inf.layout), nt = TranslationalDofs(inf.layout);
-    const Eigen::MatrixXd u = inf.mode_shapes.leftCols(m) * body.a.transpose();  // (n_dofs x n_t)
-    for (long p = 0; p < u.rows() / nd; ++p) {
-      a.deflection_ratio = std::max(a.deflection_ratio, u.middleRows(p * nd, nt).colwise().norm().maxCoeff());
-      a.rotation_rad = std::max(a.rotation_rad, u.middleRows(p * nd + nt, nd - nt).colwise().norm().maxCoeff());
+    // A chunk of steps at a time: (n_dofs x n_t) would dominate the memory of a long run.
+    const long n_t = body.a.rows(), n_dofs = inf.mode_shapes.rows();
+    const long chunk = ChunkSteps(n_dofs, 1, n_t);
+    Eigen::MatrixXd u(n_dofs, chunk);
+    for (long t0 = 0; t0 < n_t; t0 += chunk) {
+      const long n = std::min(chunk, n_t - t0);
+      auto un = u.leftCols(n);
+      Gemm(inf.mode_shapes.leftCols(m), body.a.middleRows(t0, n).transpose(), un, false);
+      for (long p = 0; p < n_dofs / nd; ++p) {
+        a.deflection_ratio = std::max(a.deflection_ratio, un.middleRows(p * nd, nt).colwise().norm().maxCoeff());
+        if (nd > nt) a.rotation_rad = std::max(a.rotation_rad, un.middleRows(p * nd + nt, nd - nt).colwise().norm().maxCoeff());
+      }
     }
     // The length a deflection is measured against: the beam's, or a solid's largest extent.
     const double L = inf.is_solid() ? (inf.solid.mesh.node_xyz_m.colwise().maxCoeff() - inf.solid.mesh.node_xyz_m.colwise().minCoeff()).norm()

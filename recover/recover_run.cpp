@@ -19,7 +19,9 @@
 #include "common/trajectory_csv.h"
 #include "common/toml_table.h"
 #include "common/trajectory_file.h"
+#include "recover/chunked_superposition.h"
 #include "recover/fatigue.h"
+#include "recover/gemm.h"
 #include "recover/hot_spots.h"
 #include "recover/nodal_recovery.h"
 #include "recover/rainflow.h"
@@ -61,6 +63,29 @@ void ReportAxial(const Progress& progress, const std::string& body, const AxialI
   } else {
     progress.Line("body '" + body + "': axial force at most " + Fmt(100 * ax.ratio) + " % of its Euler load");
   }
+}
+
+// The axial-force indicator of a frame body by MAM, a chunk of steps at a time: the element
+// forces of a long run are never held whole.
+AxialIndicator ChunkedAxialIndicator(const InfluenceData& inf, const BodyTrajectory& body, const Eigen::VectorXd& time_s,
+                                     long chunk_steps) {
+  const Eigen::MatrixXd rows = AxialForceRows(inf.elements);
+  const Eigen::MatrixXd case_rows = rows * inf.case_resultants, mode_rows = rows * inf.modal_resultants;
+  const bool planar = inf.case_set != CaseSet::kGeneral;
+  const long n_t = time_s.size();
+  const long chunk = chunk_steps > 0 ? std::min(chunk_steps, n_t) : ChunkSteps(rows.rows(), 1, n_t);
+  ChunkedSuperposition chunks(inf, body);
+  Eigen::MatrixXd block(rows.rows(), chunk);
+  AxialIndicator best;
+  for (long t0 = 0; t0 < n_t; t0 += chunk) {
+    const long n = std::min(chunk, n_t - t0);
+    chunks.Load(t0, n);
+    auto b = block.leftCols(n);
+    chunks.Mam(case_rows, mode_rows, b);
+    const AxialIndicator a = AxialForceIndicator(inf.elements, planar, b.transpose(), time_s.segment(t0, n));
+    if (t0 == 0 || a.ratio > best.ratio) best = a;
+  }
+  return best;
 }
 
 std::string PointLocation(const StressPoint& p) {
@@ -251,6 +276,7 @@ RecoverSummary RunRecover(const RecoverOptions& options) {
     RemoveStaleOutput(FieldFileWriter::DataPathFor(options.field_path));
   }
   Progress progress(options.quiet, "flexstress-recover");
+  progress.Line(std::string("products through ") + BlasDescription());
 
   const bool csv_in = EndsWith(options.trajectory_path, ".csv");
   const TrajectoryData traj =
@@ -458,8 +484,7 @@ RecoverSummary RunRecover(const RecoverOptions& options) {
                   std::to_string(body.n_modes()) + " modes, " +
                   (inf.supports_are_real ? "support reaction ratio " : "equilibrium residual ") +
                   Fmt(s.equilibrium_residual) + (inf.supports_are_real ? " (real ground supports)" : ""));
-    const AxialIndicator ax = AxialForceIndicator(inf.elements, inf.case_set != CaseSet::kGeneral,
-                                                  Superpose(inf, body, AxialForceRows(inf.elements)).mam_Pa, traj.time_s);
+    const AxialIndicator ax = ChunkedAxialIndicator(inf, body, traj.time_s, options.chunk_steps);
     summary.axial.emplace_back(body_name, ax);
     ReportAxial(progress, body_name, ax, it->second.second);
     const ModelAdequacy adequacy = AssessModel(inf, body, ax, mam_kg.size() ? mam_kg : s.mam_Pa, s.mdm_Pa, s.static_Pa);
