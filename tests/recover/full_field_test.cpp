@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/error.h"
 #include "common/field_file.h"
 #include "common/h5_file.h"
 #include "common/influence_file.h"
@@ -199,6 +200,25 @@ TEST(FullRecover, CoordinatesOfANodeEqualTheNode) {
   const recover::PointInfluence p = recover::SolidPointInfluence(f.inf, pts, "points");
   EXPECT_EQ(p.cases.middleRows(6, 6), p.cases.topRows(6));
   EXPECT_EQ(p.modes.middleRows(6, 6), p.modes.topRows(6));
+}
+
+// A point outside the mesh is refused with the points file, line and coordinates.
+TEST(FullRecover, PointOutsideTheMeshIsRefused) {
+  TempDir dir;
+  const Fixture f = Build(dir, SolidModel());
+  std::vector<StressPoint> pts(1);
+  pts[0].name = "far";
+  pts[0].body = "block";
+  pts[0].kind = PointKind::kSolidCoordinates;
+  pts[0].at_m = Eigen::Vector3d(10, 0, 0);
+  pts[0].line = 7;
+  try {
+    recover::SolidPointInfluence(f.inf, pts, "points.toml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("points.toml:7"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("lies in no element"), std::string::npos) << e.what();
+  }
 }
 
 TEST(FullRecover, StressFileVersion3RoundTrip) {

@@ -10,7 +10,7 @@ harmonic scene, then checks recover's outputs against independent computations i
 - the MAM - MDM data and the equilibrium residual per step agree with the histories and the
   summary attributes;
 - bad input (a field output without a solid body, an unknown criterion, nothing to recover, a
-  bad fatigue table): non-zero exit, a message naming the problem, no output file.
+  bad fatigue table, an empty time range): non-zero exit, a message naming the problem, no output file.
 Usage: /usr/bin/python3 tests/recover/recover_outputs_test.py BUILD/bin
 """
 import os
@@ -154,6 +154,18 @@ def main():
         with open(p("typo_fatigue.toml"), "w") as f:
             f.write("[fatigue]\nsn_reference_range_Pa = 90e6\nsn_reference_cycles = 2e6\nsn_slope = 3\nrepeat = 2\n")
         refused(pts + ["--fatigue", p("typo_fatigue.toml")], "repeat", "misspelt fatigue key")
+        # An empty time range: a CSV trajectory with its header lines and no rows.
+        run([sim, "--scene", os.path.join(BEAM, "scenes", "step.toml"), "--modes", f"beam={p('modes.h5')}",
+             "-o", p("step.h5"), "--csv", f"beam={p('step.csv')}", "-q"])
+        with open(p("step.csv")) as f, open(p("empty.csv"), "w") as g:
+            lines = f.readlines()
+            header = next(k for k, line in enumerate(lines) if not line.startswith("#"))
+            g.writelines(lines[:header + 1])  # comment lines and the column names, no rows
+        out = p("bad.h5")
+        r = run([recover, "--trajectory", p("empty.csv"), "--influence", p("influence.h5")] + pts + ["-o", out],
+                expect_ok=False)
+        check(r.returncode != 0 and "no data rows" in r.stderr and not os.path.exists(out),
+              f"empty time range refused ({r.stderr.strip()})")
     if failures:
         print(f"{len(failures)} check(s) failed")
         sys.exit(1)
