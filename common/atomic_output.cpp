@@ -1,8 +1,10 @@
 // Temporary-name-and-rename output handling.
 #include "common/atomic_output.h"
 
+#include <signal.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 #include <system_error>
@@ -28,15 +30,80 @@ AtomicOutput::~AtomicOutput() {
 }
 
 void AtomicOutput::Commit() {
+  if (OutputTransaction* t = OutputTransaction::Current()) {
+    t->Adopt(temp_path_, final_path_);
+    committed_ = true;
+    return;
+  }
   std::error_code ec;
   std::filesystem::rename(temp_path_, final_path_, ec);
   if (ec) throw InputError(final_path_ + ": cannot rename finished output from '" + temp_path_ + "': " + ec.message());
   committed_ = true;
 }
 
+namespace {
+thread_local OutputTransaction* current_transaction = nullptr;
+
+void Rename(const std::string& from, const std::string& to) {
+  std::error_code ec;
+  std::filesystem::rename(from, to, ec);
+  if (ec) throw InputError(to + ": cannot rename finished output from '" + from + "': " + ec.message());
+}
+}  // namespace
+
+OutputTransaction::OutputTransaction(std::string primary) : primary_(std::move(primary)), outer_(current_transaction) {
+  current_transaction = this;
+}
+
+OutputTransaction::~OutputTransaction() {
+  current_transaction = outer_;
+  if (!committed_) {
+    for (const auto& [temp, final_path] : files_) std::remove(temp.c_str());
+  }
+}
+
+OutputTransaction* OutputTransaction::Current() { return current_transaction; }
+
+void OutputTransaction::Adopt(const std::string& temp_path, const std::string& final_path) {
+  files_.emplace_back(temp_path, final_path);
+}
+
+void OutputTransaction::Commit() {
+  current_transaction = outer_;
+  committed_ = true;  // from here on a failure leaves what is renamed; the primary goes last
+  const std::pair<std::string, std::string>* primary = nullptr;
+  for (const auto& f : files_) {
+    if (f.second == primary_) {
+      primary = &f;
+    } else {
+      Rename(f.first, f.second);
+    }
+  }
+  if (primary) Rename(primary->first, primary->second);
+}
+
 void RemoveStaleOutput(const std::string& path) {
   std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError(path + ": is a directory; give an output file name (for example " +
+                     (std::filesystem::path(path) / "out.h5").string() + ")");
+  }
   std::filesystem::remove(path, ec);
+  // Temporary files of killed runs: `<name>.partial-<pid>` whose process is gone.
+  const std::filesystem::path p(path);
+  const std::filesystem::path dir = p.parent_path().empty() ? std::filesystem::path(".") : p.parent_path();
+  const std::string prefix = p.filename().string() + ".partial-";
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string pid_text = name.substr(prefix.size());
+    if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::stol(pid_text);
+    if (pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+      std::error_code ignored;
+      std::filesystem::remove(it->path(), ignored);
+    }
+  }
 }
 
 }  // namespace flexstress

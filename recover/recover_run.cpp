@@ -509,9 +509,12 @@ RecoverSummary RunRecover(const RecoverOptions& options) {
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const SummaryRecord record = summary.Record();
+  // All outputs or none: the stress file, the make target, is renamed last.
+  OutputTransaction outputs(options.output_path);
   WriteStressFile(options.output_path, out, {"flexstress-recover", options.Describe(), record});
   if (!options.csv_path.empty()) WriteStressCsv(options.csv_path, out);
   if (field) field->Commit();
+  outputs.Commit();
   PrintSummary(progress, record);
   progress.Line("wrote " + options.output_path + (options.csv_path.empty() ? "" : " and " + options.csv_path) +
                 (field ? " and " + options.field_path + " (+ " + field->h5_path() + ", " +

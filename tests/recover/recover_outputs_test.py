@@ -9,8 +9,10 @@ harmonic scene, then checks recover's outputs against independent computations i
 - the hot spots are at distinct nodes (two elements meeting at a node give one hot spot);
 - the MAM - MDM data and the equilibrium residual per step agree with the histories and the
   summary attributes;
+- all outputs or none (a failing --csv leaves no stress file), and a dead run's .partial file is
+  removed by the next run;
 - bad input (a field output without a solid body, an unknown criterion, nothing to recover, a
-  bad fatigue table, an empty time range): non-zero exit, a message naming the problem, no output file.
+  bad fatigue table, an empty time range, -o naming a directory): non-zero exit, a message naming the problem, no output file.
 Usage: /usr/bin/python3 tests/recover/recover_outputs_test.py BUILD/bin
 """
 import os
@@ -154,6 +156,25 @@ def main():
         with open(p("typo_fatigue.toml"), "w") as f:
             f.write("[fatigue]\nsn_reference_range_Pa = 90e6\nsn_reference_cycles = 2e6\nsn_slope = 3\nrepeat = 2\n")
         refused(pts + ["--fatigue", p("typo_fatigue.toml")], "repeat", "misspelt fatigue key")
+        # All outputs or none: a CSV that cannot be written leaves no stress file either.
+        with open(p("plain_file"), "w") as f:
+            f.write("x")
+        r = run(base + pts + ["-o", p("tx.h5"), "--csv", os.path.join(p("plain_file"), "s.csv")], expect_ok=False)
+        left = [n for n in os.listdir(work) if n.startswith("tx.h5")]
+        check(r.returncode != 0 and not left, f"a failing --csv leaves no stress file ({left}; {r.stderr.strip()})")
+        # -o naming a directory is refused and the directory survives.
+        os.mkdir(p("outdir"))
+        r = run(base + pts + ["-o", p("outdir")], expect_ok=False)
+        check(r.returncode != 0 and "is a directory" in r.stderr and os.path.isdir(p("outdir")),
+              f"-o naming a directory refused ({r.stderr.strip()})")
+        # A killed run's temporary file (its process gone) is removed by the next run.
+        dead = subprocess.Popen(["true"])
+        dead.wait()
+        stale = p(f"stress.h5.partial-{dead.pid}")
+        with open(stale, "w") as f:
+            f.write("half")
+        run(base + pts + ["-o", p("stress.h5"), "-q"])
+        check(not os.path.exists(stale), "a dead run's .partial file is cleaned up")
         # An empty time range: a CSV trajectory with its header lines and no rows.
         run([sim, "--scene", os.path.join(BEAM, "scenes", "step.toml"), "--modes", f"beam={p('modes.h5')}",
              "-o", p("step.h5"), "--csv", f"beam={p('step.csv')}", "-q"])
