@@ -4,6 +4,7 @@
 #include <cblas.h>
 
 #include <algorithm>
+#include <limits>
 #include <string>
 
 #include "common/error.h"
@@ -17,6 +18,11 @@ void Gemm(const ConstMatrixRef& A, const ConstMatrixRef& X, MatrixRef out, bool 
                          " into " + std::to_string(out.rows()) + "x" + std::to_string(out.cols()) + ")");
   }
   if (out.size() == 0) return;
+  for (Eigen::Index d : {A.rows(), A.cols(), X.cols(), A.outerStride(), X.outerStride(), out.outerStride()}) {
+    if (d > std::numeric_limits<int>::max()) {
+      throw NumericalError("recover: a matrix dimension of " + std::to_string(d) + " exceeds what BLAS takes (2^31 - 1)");
+    }
+  }
   if (A.cols() == 0) {
     if (!accumulate) out.setZero();
     return;

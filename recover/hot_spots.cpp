@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <numeric>
 
+#include "common/error.h"
 #include "common/format.h"
 #include "recover/chunked_superposition.h"
 #include "recover/point_weights.h"
@@ -63,15 +65,20 @@ void NodeGraph(const SolidMeshTable& mesh, std::vector<long>& start, std::vector
   }
 }
 
-bool SignedMeasure(StressMeasure m) {
-  return m != StressMeasure::kVonMises && m != StressMeasure::kTresca && m != StressMeasure::kMaxShear;
+// What the scan maximises: the largest principal stress by its signed value (tension drives
+// fatigue: s1 = -300 MPa is no hot spot), the smallest by its signed minimum (compression), every
+// other measure by its magnitude.
+double RankOf(StressMeasure m, double v) {
+  if (m == StressMeasure::kMaxPrincipal) return v;
+  if (m == StressMeasure::kMinPrincipal) return -v;
+  return std::abs(v);
 }
 
 }  // namespace
 
 std::vector<HotSpot> ScanBody(const InfluenceData& inf, const BodyTrajectory& body, StressMeasure criterion,
                               int n_hotspots, const std::vector<long>& frame_steps, const FieldFrameSink& sink,
-                              Progress& progress) {
+                              Progress& progress, long chunk_steps) {
   const bool solid = inf.is_solid();
   std::vector<StressPoint> candidates;
   Eigen::MatrixXd beam_cases, beam_modes;  // frames: candidate rows (one per fibre)
@@ -88,10 +95,11 @@ std::vector<HotSpot> ScanBody(const InfluenceData& inf, const BodyTrajectory& bo
   const long n_t = body.rdd.rows();
 
   // Peak magnitude of the criterion per candidate, its signed value and step.
-  Eigen::VectorXd peak_abs = Eigen::VectorXd::Constant(n_spots, -1.0), peak = Eigen::VectorXd::Zero(n_spots);
+  Eigen::VectorXd peak_abs = Eigen::VectorXd::Constant(n_spots, -std::numeric_limits<double>::infinity());
+  Eigen::VectorXd peak = Eigen::VectorXd::Zero(n_spots);  // (peak_abs: the rank of the peak)
   std::vector<long> peak_step(static_cast<size_t>(n_spots), 0);
   ChunkedSuperposition chunks(inf, body);
-  const long chunk = ChunkSteps(rows, 1, n_t);
+  const long chunk = chunk_steps > 0 ? std::min(chunk_steps, std::max<long>(n_t, 1)) : ChunkSteps(rows, 1, n_t);
   Eigen::MatrixXd block(rows, chunk);
   Eigen::VectorXd frame(solid ? n_spots : 0);
   size_t next_frame = 0;
@@ -111,8 +119,14 @@ std::vector<HotSpot> ScanBody(const InfluenceData& inf, const BodyTrajectory& bo
         }
         const double v = StressMeasureOf(criterion, s);
         if (is_frame) frame[k] = v;
-        if (std::abs(v) > peak_abs[k]) {
-          peak_abs[k] = std::abs(v);
+        if (!std::isfinite(v)) {
+          throw NumericalError("body '" + inf.body + "': the " + StressMeasureName(criterion) + " stress at " +
+                               (solid ? "node " + std::to_string(inf.solid.mesh.node_ids[static_cast<size_t>(k)])
+                                      : "element " + std::to_string(candidates[static_cast<size_t>(k)].element_id)) +
+                               " is not finite at step " + std::to_string(t0 + j) + "; nothing was written");
+        }
+        if (RankOf(criterion, v) > peak_abs[k]) {
+          peak_abs[k] = RankOf(criterion, v);
           peak[k] = v;
           peak_step[static_cast<size_t>(k)] = t0 + j;
         }
@@ -167,7 +181,7 @@ std::vector<HotSpot> ScanBody(const InfluenceData& inf, const BodyTrajectory& bo
   for (size_t r = 0; r < order.size(); ++r) {
     const long k = order[r];
     HotSpot h;
-    h.peak_Pa = SignedMeasure(criterion) ? peak[k] : peak_abs[k];
+    h.peak_Pa = peak[k];
     h.step = peak_step[static_cast<size_t>(k)];
     const std::string name = "hot_" + inf.body + "_" + std::to_string(r + 1);
     if (solid) {

@@ -142,7 +142,8 @@ std::string DescribeSpec(const FatigueSpec& f) {
   return s + ", rainflow ASTM E1049, Palmgren-Miner";
 }
 
-void CountFatigue(const FatigueSpec& spec, StressData& out, RecoverSummary& summary, const Progress& progress) {
+void CountFatigue(const FatigueSpec& spec, const std::string& spec_file, StressData& out, RecoverSummary& summary,
+                  const Progress& progress) {
   const long n_p = static_cast<long>(out.points.size()), n_t = out.time_s.size();
   for (size_t m = 0; m < out.methods.size(); ++m) {
     StressData::Fatigue f;
@@ -154,7 +155,13 @@ void CountFatigue(const FatigueSpec& spec, StressData& out, RecoverSummary& summ
     f.cycles.resize(n_p);
     for (long p = 0; p < n_p; ++p) {
       const std::vector<RainflowCycle> cycles = RainflowCount(out.stress_Pa[m].col(p).data(), n_t);
-      const FatigueResult r = AssessFatigue(cycles, spec);
+      FatigueResult r;
+      try {
+        r = AssessFatigue(cycles, spec);
+      } catch (const NumericalError& e) {
+        throw NumericalError(spec_file + ": point '" + out.points[static_cast<size_t>(p)] + "' (" + f.method +
+                             "): " + e.what());
+      }
       f.damage[p] = r.damage;
       f.max_range_Pa[p] = r.max_range_Pa;
       f.equivalent_range_Pa[p] = r.equivalent_range_Pa;
@@ -231,8 +238,10 @@ std::string RecoverOptions::Describe() const {
   std::string s = "trajectory = " + trajectory_path + "\n";
   for (const auto& p : influence_paths) s += "influence = " + p + "\n";
   if (!points_path.empty()) s += "points = " + points_path + "\n";
-  if (hotspots > 0) s += "hotspots = " + std::to_string(hotspots) + " by " + criterion + "\n";
-  if (!field_path.empty()) s += "field = " + field_path + "\n";
+  if (hotspots > 0) s += "hotspots = " + std::to_string(hotspots) + "\n";
+  if (hotspots > 0 || !field_path.empty()) s += "criterion = " + criterion + "\n";
+  if (!field_path.empty()) s += "field = " + field_path + "\nfield_every = " + std::to_string(field_every) + "\n";
+  if (chunk_steps > 0) s += "chunk_steps = " + std::to_string(chunk_steps) + "\n";
   if (!fatigue_path.empty()) s += "fatigue = " + fatigue_path + "\n";
   for (const auto& o : overrides) s += "set = " + o + "\n";
   s += "output = " + output_path + "\n";
@@ -318,7 +327,10 @@ RecoverSummary RunRecover(const RecoverOptions& options) {
   for (auto& [body_name, entry] : influences) {
     const InfluenceData& inf = entry.first;
     const bool field_here = field && inf.is_solid();
-    if (options.hotspots <= 0 && !field_here) continue;
+    if (options.hotspots <= 0 && !field_here) {
+      if (field) progress.Line("body '" + body_name + "' is a frame: no field output (solid meshes only)");
+      continue;
+    }
     const BodyTrajectory& body = traj.Body(body_name, options.trajectory_path);
     CheckCompatible(body, options.trajectory_path, inf, entry.second);
     std::map<long, long> frame_of_step;
@@ -329,9 +341,17 @@ RecoverSummary RunRecover(const RecoverOptions& options) {
     }
     const auto sink = [&](long step, const Eigen::VectorXd& v) { field->WriteFrame(body_name, frame_of_step.at(step), v); };
     const std::vector<HotSpot> spots = ScanBody(inf, body, criterion, std::max(options.hotspots, 0),
-                                                field_here ? frame_steps : std::vector<long>{}, sink, progress);
+                                                field_here ? frame_steps : std::vector<long>{}, sink, progress,
+                                                options.chunk_steps);
     for (size_t r = 0; r < spots.size(); ++r) {
       const HotSpot& h = spots[r];
+      for (const auto& p : points) {
+        if (p.name == h.point.name) {
+          throw InputError(AtLocation(options.points_path, p.line, "point '" + p.name + "' has the name of hot spot " +
+                                                                    std::to_string(r + 1) + " of body '" + body_name +
+                                                                    "'; rename the point (hot_* names are the scan's)"));
+        }
+      }
       out.hotspots.point.push_back(static_cast<std::int64_t>(points.size()));
       out.hotspots.peak_Pa.conservativeResize(out.hotspots.peak_Pa.size() + 1);
       out.hotspots.peak_Pa[out.hotspots.peak_Pa.size() - 1] = h.peak_Pa;
@@ -396,7 +416,7 @@ RecoverSummary RunRecover(const RecoverOptions& options) {
                                                               : MethodName(m));
     out.stress_Pa.push_back(Eigen::MatrixXd::Zero(n_t, n_p));
   }
-  out.hotspots.method = out.methods.empty() ? "" : out.methods.front();
+  out.hotspots.method = any_modes ? "mam" : "qsr";  // the scan is linear MAM whatever the methods
   for (const auto& p : points) {
     out.points.push_back(p.name);
     out.point_bodies.push_back(p.body);
@@ -499,9 +519,9 @@ RecoverSummary RunRecover(const RecoverOptions& options) {
   for (size_t h = 0; h < hot_locations.size(); ++h) {
     out.point_locations[static_cast<size_t>(out.hotspots.point[h])] = hot_locations[h];
   }
-  MamMdmDifference(out, summary);
-  if (fatigue.enabled()) CountFatigue(fatigue, out, summary, progress);
   for (const auto& v : out.stress_Pa) RequireFinite(v, out, options.output_path);
+  MamMdmDifference(out, summary);
+  if (fatigue.enabled()) CountFatigue(fatigue, options.fatigue_path, out, summary, progress);
 
   summary.n_points = static_cast<int>(n_p);
   summary.n_steps = n_t;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -167,17 +168,29 @@ TEST(FullRecover, SolidHotSpotsAndFieldFramesMatchABruteForceScan) {
     const auto spots = recover::ScanBody(f.inf, traj, StressMeasure::kVonMises, 4, frames,
                                          [&](long, const Eigen::VectorXd& v) { field.WriteFrame("block", next++, v); }, quiet);
     field.Commit();
-    ASSERT_FALSE(spots.empty());
+    // The brute-force top 4 local maxima of the peak field (nodes sharing an element are neighbours).
+    const SolidMeshTable& mesh = f.inf.solid.mesh;
+    std::vector<std::set<int>> neighbours(nodes.size());
+    for (int e = 0; e < mesh.n_elements(); ++e) {
+      for (int a : mesh.NodesOf(e)) {
+        for (int b : mesh.NodesOf(e)) {
+          if (a != b) neighbours[static_cast<size_t>(a)].insert(b);
+        }
+      }
+    }
+    std::vector<std::pair<double, int>> maxima;
+    for (int a = 0; a < static_cast<int>(nodes.size()); ++a) {
+      bool local = true;
+      for (int b : neighbours[static_cast<size_t>(a)]) local = local && (node_peak[a] > node_peak[b] || (node_peak[a] == node_peak[b] && a < b));
+      if (local) maxima.emplace_back(node_peak[a], a);
+    }
+    std::sort(maxima.rbegin(), maxima.rend());
+    ASSERT_GE(maxima.size(), 2u);
+    ASSERT_EQ(spots.size(), std::min<size_t>(4, maxima.size()));
     EXPECT_NEAR(spots[0].peak_Pa, peak, 1e-10 * peak);
     for (size_t r = 0; r < spots.size(); ++r) {
-      const int n = f.inf.solid.mesh.NodeIndex(spots[r].point.node_id);
-      EXPECT_NEAR(node_peak[n], spots[r].peak_Pa, 1e-10 * peak);
-      if (r > 0) EXPECT_LE(spots[r].peak_Pa, spots[r - 1].peak_Pa);
-      for (int e = 0; e < f.inf.solid.mesh.n_elements(); ++e) {
-        const auto en = f.inf.solid.mesh.NodesOf(e);
-        if (std::find(en.begin(), en.end(), n) == en.end()) continue;
-        for (int q : en) EXPECT_LE(node_peak[q], node_peak[n] * (1 + 1e-12)) << "hot spot " << r + 1 << " neighbour " << q;
-      }
+      EXPECT_EQ(spots[r].point.node_id, mesh.node_ids[static_cast<size_t>(maxima[r].second)]) << "hot spot " << r + 1;
+      EXPECT_NEAR(spots[r].peak_Pa, maxima[r].first, 1e-10 * peak) << "hot spot " << r + 1;
     }
   }
   const H5Reader r(dir.path("field.h5"));
@@ -186,6 +199,21 @@ TEST(FullRecover, SolidHotSpotsAndFieldFramesMatchABruteForceScan) {
     EXPECT_TRUE(testing::MatricesNear(stored.row(k), vm.row(frames[static_cast<size_t>(k)]), 1e-6, peak)) << "frame " << k;
   }
   EXPECT_EQ(r.Ints("/block/topology").size(), f.inf.solid.mesh.connectivity.size() + f.inf.solid.mesh.element_ids.size());
+}
+
+// max_principal hot spots are the largest signed values (tension), not the largest magnitudes.
+TEST(FullRecover, MaxPrincipalHotSpotsRankTension) {
+  TempDir dir;
+  const Fixture f = Build(dir, SolidModel());
+  const BodyTrajectory traj = testing::RandomTrajectory(f.modes, false, {0, 1, 2, 3, 4, 5}, {900001, 900002}, 25, 3);
+  const std::vector<StressPoint> nodes = AllNodes(f.inf, StressMeasure::kMaxPrincipal);
+  const Eigen::MatrixXd s1 = recover::MeasureHistories(
+      recover::Superpose(f.inf, traj, recover::SolidPointInfluence(f.inf, nodes, "points")).mam_Pa, nodes);
+  Progress quiet(true, "test");
+  const auto spots = recover::ScanBody(f.inf, traj, StressMeasure::kMaxPrincipal, 1, {}, {}, quiet, 7);
+  ASSERT_EQ(spots.size(), 1u);
+  EXPECT_NEAR(spots[0].peak_Pa, s1.maxCoeff(), 1e-10 * s1.cwiseAbs().maxCoeff());
+  EXPECT_GT(spots[0].peak_Pa, 0.0);
 }
 
 // A point at a node's coordinates gives the node's stress influence exactly.
@@ -256,6 +284,13 @@ TEST(FullRecover, StressFileVersion3RoundTrip) {
   ASSERT_EQ(e.fatigue.size(), 1u);
   EXPECT_EQ(e.fatigue[0].damage, fat.damage);
   EXPECT_EQ(e.fatigue[0].method, "mam");
+  EXPECT_EQ(e.fatigue[0].spec, "s");
+  EXPECT_EQ(e.fatigue[0].cycles, fat.cycles);
+  EXPECT_EQ(e.mam_mdm_time_s, d.mam_mdm_time_s);
+  EXPECT_EQ(e.mam_range_Pa, d.mam_range_Pa);
+  EXPECT_EQ(e.hotspots.time_s, d.hotspots.time_s);
+  EXPECT_EQ(e.hotspots.criterion, "vonmises");
+  EXPECT_EQ(e.hotspots.method, "mam");
 }
 
 }  // namespace

@@ -2,10 +2,12 @@
 
 Runs the real tools (fea modes, fea influence, sim, recover) on pipelines/beam with the damped
 harmonic scene, then checks recover's outputs against independent computations in this script:
-- hot spots (--hotspots 3): the first is the largest |sxx| over every element end and fibre, its
-  peak and time equal its own history's, and every hot spot's history is in the file;
+- hot spots (--hotspots 3): each one's peak and time equal its own history's, they are ranked, at
+  distinct nodes, and not below any user point (the brute-force scan of every fibre is
+  tests/recover/full_field_test.cpp);
 - fatigue (--fatigue): damage per point and method equals this script's own ASTM E1049 rainflow
-  count with the same Basquin curve and Palmgren-Miner sum (1e-9 relative);
+  count (written from the standard's text, anchored by its Fig. 6 example in fatigue_test.cpp)
+  with the same Basquin curve and Palmgren-Miner sum (1e-9 relative);
 - the hot spots are at distinct nodes (two elements meeting at a node give one hot spot);
 - the MAM - MDM data and the equilibrium residual per step agree with the histories and the
   summary attributes;
