@@ -14,7 +14,7 @@
 set -euo pipefail
 BUILD=$(cd "$1" && pwd)
 W=$(mktemp -d /tmp/flexstress-sweep.XXXXXX)
-chmod o+x "$W"  # munged refuses a socket directory others cannot traverse
+chmod 755 "$W"  # munged refuses a socket below a directory others cannot read and traverse
 cleanup() { if [ -f "$W/slurm/pids" ]; then scripts/slurm-local stop "$W/slurm" > /dev/null 2>&1 || true; fi; rm -rf "$W"; }
 trap cleanup EXIT
 fail=0
@@ -99,7 +99,15 @@ if command -v slurmctld > /dev/null && command -v slurmd > /dev/null && command 
    && command -v munged > /dev/null && [ -x scripts/slurm-local ]; then
   scripts/slurm-local start "$W/slurm" > "$W/slurm.log" 2>&1 || { cat "$W/slurm.log"; exit 1; }
   eval "$(scripts/slurm-local env "$W/slurm")"
-  M sweep SWEEP="$W/a.toml" SWEEP_DIR="$W/slurm-run" LAUNCH="srun -N1 -n1 --exclusive" -j2 > /dev/null 2> "$W/srun.log"
+  # As on a cluster: one allocation, each stage recipe a job step in it. The step runs the tool
+  # through a marker that records the step's id, so the test knows every stage went through srun.
+  printf '#!/bin/sh\necho "$SLURM_JOB_ID.$SLURM_STEP_ID" >> %s\nexec "$@"\n' "$W/steps.txt" > "$W/mark.sh"
+  chmod +x "$W/mark.sh"
+  salloc -N1 -n2 make -s -f Makefile.pipeline --no-print-directory BUILD="$BUILD" QUIET=-q sweep SWEEP="$W/a.toml" \
+    SWEEP_DIR="$W/slurm-run" LAUNCH="srun -N1 -n1 --exclusive $W/mark.sh" -j2 > /dev/null 2> "$W/srun.log"
+  check '[ "$(grep -c ",ok," "$W/slurm-run/aggregate.csv")" -eq 8 ]' "8 variants ok through srun"
+  check '[ "$(sort -u "$W/steps.txt" | grep -c "^[0-9]*\.[0-9]")" -eq 36 ]' \
+    "every stage a job step of its own ($(sort -u "$W/steps.txt" | wc -l) steps: 4 fea, 16 sim, 16 recover)"
   check 'cmp -s "$W/slurm-run/aggregate.csv" "$W/local/aggregate.csv"' \
     "Slurm (srun job steps) aggregate byte-identical to local make -j"
   scripts/slurm-local stop "$W/slurm" > /dev/null
