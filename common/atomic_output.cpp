@@ -2,11 +2,15 @@
 #include "common/atomic_output.h"
 
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <system_error>
 
 #include "common/error.h"
@@ -43,6 +47,32 @@ void AtomicOutput::Commit() {
 
 namespace {
 thread_local OutputTransaction* current_transaction = nullptr;
+
+// Whether the run that wrote a temporary file is gone: no process has its pid, or the process
+// that has it now started after the file was last written (pids wrap: 32768 on these machines).
+bool WriterIsGone(long pid, const std::filesystem::path& file) {
+  if (::kill(static_cast<pid_t>(pid), 0) != 0) return errno == ESRCH;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat"), proc_stat("/proc/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  const auto close = text.rfind(')');
+  if (close == std::string::npos) return false;
+  std::istringstream fields(text.substr(close + 2));
+  std::string field;
+  for (int k = 3; k <= 22 && fields >> field; ++k) {
+  }  // field 22: start time in clock ticks after boot
+  long long boot_s = -1;
+  for (std::string key; proc_stat >> key;) {
+    if (key == "btime") {
+      proc_stat >> boot_s;
+      break;
+    }
+  }
+  if (boot_s < 0 || field.empty()) return false;
+  const double started_s = static_cast<double>(boot_s) + std::stod(field) / static_cast<double>(::sysconf(_SC_CLK_TCK));
+  struct stat st;
+  if (::stat(file.c_str(), &st) != 0) return false;
+  return started_s > static_cast<double>(st.st_mtime) + 1.0;
+}
 
 void Rename(const std::string& from, const std::string& to) {
   std::error_code ec;
@@ -99,7 +129,7 @@ void RemoveStaleOutput(const std::string& path) {
     const std::string pid_text = name.substr(prefix.size());
     if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
     const long pid = std::stol(pid_text);
-    if (pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+    if (pid != ::getpid() && WriterIsGone(pid, it->path())) {
       std::error_code ignored;
       std::filesystem::remove(it->path(), ignored);
     }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "common/format.h"
 #include "common/h5_file.h"
 
 namespace flexstress {
@@ -26,8 +27,15 @@ std::vector<LoadCase> ReadCaseTable(const H5Reader& r, const std::string& path, 
   std::vector<LoadCase> cases;
   for (long c = 0; c < table.rows(); ++c) {
     auto fail = [&](const std::string& what) { r.Fail(path, "row " + std::to_string(c) + ": " + what); };
+    static const char* const kColumns[6] = {"kind", "mode", "j", "k", "node_id", "component"};
     for (int k = 0; k < 6; ++k) {
       if (table(c, k) != std::round(table(c, k))) fail("entries must be integers");
+      // Before any conversion to int (undefined beyond its range): an index column is far smaller,
+      // a node id an integer a double holds exactly.
+      const double limit = k == 4 ? 9007199254740992.0 : 2147483647.0;
+      if (!(std::abs(table(c, k)) <= limit)) {
+        fail(std::string(kColumns[k]) + " = " + FormatNumber(table(c, k)) + " is out of range");
+      }
     }
     LoadCase lc;
     const int kind = static_cast<int>(table(c, 0));

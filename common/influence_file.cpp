@@ -1,9 +1,12 @@
 // Influence file reading and writing.
 #include "common/influence_file.h"
 
+#include <algorithm>
+
 #include "common/atomic_output.h"
 #include "common/case_table.h"
 #include "common/error.h"
+#include "common/format.h"
 #include "common/h5_file.h"
 #include "common/solid_mesh_table.h"
 
@@ -106,6 +109,29 @@ InfluenceData ReadInfluenceFile(const std::string& path) {
     n_el = d.n_elements();
     d.case_resultants = r.Matrix("/case_resultants", n_el * 2 * kNumResultants, n_cases);
     d.modal_resultants = r.Matrix("/modal_resultants", n_el * 2 * kNumResultants, d.omega_rad_s.size());
+  }
+  // Force and moment cases at a node the body has (the reader checked kinds, indices and
+  // components): solids list their nodes and interfaces, frames their element ends (files
+  // written before element_end_node_ids existed cannot be checked).
+  std::vector<std::int64_t> nodes;
+  if (d.is_solid()) {
+    nodes = d.solid.mesh.node_ids;
+    nodes.insert(nodes.end(), d.solid.interface_ids.begin(), d.solid.interface_ids.end());
+  } else {
+    nodes = d.elements.end_node_ids;
+  }
+  std::sort(nodes.begin(), nodes.end());
+  for (size_t c = 0; c < d.cases.size(); ++c) {
+    const LoadCase& lc = d.cases[c];
+    if (lc.kind != CaseKind::kNodalForce && lc.kind != CaseKind::kNodalMoment) continue;
+    if (nodes.empty() || std::binary_search(nodes.begin(), nodes.end(), lc.node_id)) continue;
+    r.Fail("/cases", "row " + std::to_string(c) + ": case '" + lc.Label() + "' is at node " + std::to_string(lc.node_id) +
+                         ", which the body does not have");
+  }
+  for (long i = 0; i < d.omega_rad_s.size(); ++i) {
+    if (!(d.omega_rad_s[i] > 0)) {
+      r.Fail("/omega_rad_s", "mode " + std::to_string(i + 1) + ": omega = " + FormatNumber(d.omega_rad_s[i]) + " rad/s, must be > 0");
+    }
   }
   d.case_reactions = r.Matrix("/case_reactions", -1, n_cases);
   d.case_net_force = r.Matrix("/case_net_force", 3, n_cases);

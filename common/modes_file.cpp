@@ -4,6 +4,7 @@
 #include "common/atomic_output.h"
 #include "common/case_table.h"
 #include "common/error.h"
+#include "common/format.h"
 #include "common/h5_file.h"
 #include "common/id_index.h"
 
@@ -153,6 +154,17 @@ ModesData ReadModesFile(const std::string& path) {
   d.node_mass_kg = r.Vector("/node_mass_kg", n);
   d.omega_rad_s = r.Vector("/omega_rad_s");
   d.shapes = r.Matrix("/shapes", n * d.dofs_per_node(), d.omega_rad_s.size());
+  for (long i = 0; i < d.omega_rad_s.size(); ++i) {
+    if (!(d.omega_rad_s[i] > 0)) {
+      r.Fail("/omega_rad_s", "mode " + std::to_string(i + 1) + ": omega = " + FormatNumber(d.omega_rad_s[i]) + " rad/s, must be > 0");
+    }
+  }
+  for (long k = 0; k < n; ++k) {
+    if (!(d.node_mass_kg[k] >= 0)) {
+      r.Fail("/node_mass_kg", "node " + std::to_string(d.node_ids[static_cast<size_t>(k)]) + ": mass " +
+                                  FormatNumber(d.node_mass_kg[k]) + " kg, must be >= 0");
+    }
+  }
   if (r.Exists("/effective_mass")) d.effective_mass = r.Matrix("/effective_mass", d.n_modes(), -1);
   if (r.Exists("/modal_node_stress")) d.modal_node_stress = r.Matrix("/modal_node_stress", 6 * n, d.n_modes());
   if (r.Exists("/interfaces")) {

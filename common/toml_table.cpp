@@ -217,9 +217,20 @@ double TomlTable::GetPositive(const std::string& key, double fallback) {
   return Has(key) ? GetPositive(key) : fallback;
 }
 
+namespace {
+// " (got 2.5)" for a number that is not an integer: ids and counts are never truncated.
+std::string GotNumber(const toml::value& v) {
+  if (!v.is_floating()) return "";
+  std::ostringstream out;
+  out.precision(15);
+  out << " (got " << v.as_floating() << ")";
+  return out.str();
+}
+}  // namespace
+
 long TomlTable::GetInt(const std::string& key) {
   const toml::value& v = Find(key);
-  if (!v.is_integer()) Fail(key, "expected an integer");
+  if (!v.is_integer()) Fail(key, "expected an integer" + GotNumber(v));
   return static_cast<long>(v.as_integer());
 }
 
@@ -285,7 +296,7 @@ std::vector<long> TomlTable::GetInts(const std::string& key) {
   if (!v.is_array()) Fail(key, "expected an array of integers");
   std::vector<long> out;
   for (const auto& x : v.as_array()) {
-    if (!x.is_integer()) Fail(key, "expected an array of integers");
+    if (!x.is_integer()) Fail(key, "expected an array of integers" + GotNumber(x));
     out.push_back(static_cast<long>(x.as_integer()));
   }
   return out;

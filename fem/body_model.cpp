@@ -7,10 +7,12 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/format.h"
 #include "common/id_index.h"
 #include "common/provenance.h"
 #include "common/toml_table.h"
 #include "fem/mesh_file.h"
+#include "fem/solid_element.h"
 #include "fem/solid_mesh.h"
 
 namespace flexstress::fem {
@@ -45,6 +47,35 @@ Section ParseSection(TomlTable& t) {
   }
   t.RejectUnknownKeys();
   return s;
+}
+
+// Accepted material constants (docs/reliability.md): beyond them a model is a typing error or a
+// stand-in for something the tools cannot represent accurately. Soft elastomers are ~1e6 Pa, steel
+// 2.1e11; up to 1e18 a stiffer material stands for a rigid body (1e6 x steel still integrates,
+// tests/sim/multibody_extremes_test.cpp). Densities: aerogels ~1, osmium 2.26e4.
+constexpr double kMinE_Pa = 1e3, kMaxE_Pa = 1e18;
+constexpr double kMinRho_kg_m3 = 1e-3, kMaxRho_kg_m3 = 1e6;
+// Below this ratio of its length to the longest element's, a frame element's stiffness (EI/L^3)
+// swamps the others: its frequencies drift by round-off at 1e-5 and K is singular at 1e-6.
+constexpr double kMinLengthRatio = 1e-4;
+// A point mass above this multiple of the body's own mass: the lowest frequencies lose their
+// digits (1e10 x gave omega_1 80 % off, 1e12 x a negative omega^2 on the beam example).
+constexpr double kMaxPointMassRatio = 1e6;
+
+void RequireRange(TomlTable& t, const std::string& key, double v, double lo, double hi, const std::string& unit,
+                  const std::string& why) {
+  if (v >= lo && v <= hi) return;
+  t.Fail(key, FormatNumber(v) + " " + unit + " is outside the accepted range [" + FormatNumber(lo) + ", " + FormatNumber(hi) +
+                  "] " + unit + " (" + why + ")");
+}
+
+// A node or element id of a [mesh] row: TOML numbers in a row are read as doubles, so 2.5 must be
+// refused here rather than truncated to 2.
+std::int64_t IdOf(double v, const std::string& where, const std::string& what) {
+  if (!(v == std::round(v)) || !(std::abs(v) <= 9007199254740992.0)) {  // 2^53: every integer exact
+    throw InputError(where + ": " + what + " " + FormatNumber(v, "%.15g") + " is not an integer");
+  }
+  return static_cast<std::int64_t>(v);
 }
 
 }  // namespace
@@ -165,14 +196,17 @@ void ParseFrameMesh(TomlTable& mesh, BodyModel& m) {
   } else {
     const std::string nodes_where = mesh.Where("nodes");
     for (const auto& row : mesh.GetRows("nodes", 4)) {
-      add_node(static_cast<std::int64_t>(row[0]), row[1], row[2], row[3], nodes_where);
+      add_node(IdOf(row[0], nodes_where, "mesh.nodes: node id"), row[1], row[2], row[3], nodes_where);
     }
     const std::string el_where = mesh.Where("elements");
+    std::map<std::int64_t, int> element_ids;
     for (const auto& row : mesh.GetRows("elements", 3)) {
-      const auto id = static_cast<std::int64_t>(row[0]);
+      const auto id = IdOf(row[0], el_where, "mesh.elements: element id");
+      if (element_ids.count(id)) throw InputError(el_where + ": mesh.elements: element " + std::to_string(id) + " defined twice");
+      element_ids[id] = 1;
       int ends[2] = {0, 0};
       for (int k = 1; k <= 2; ++k) {
-        const auto node = static_cast<std::int64_t>(row[static_cast<size_t>(k)]);
+        const auto node = IdOf(row[static_cast<size_t>(k)], el_where, "mesh.elements: element " + std::to_string(id) + ": node id");
         if (!index_of.count(node)) {
           throw InputError(el_where + ": mesh.elements: element " + std::to_string(id) + " references node " +
                            std::to_string(node) + ", which is not defined in mesh.nodes");
@@ -184,22 +218,60 @@ void ParseFrameMesh(TomlTable& mesh, BodyModel& m) {
   }
   g.node_xyz_m.resize(static_cast<long>(xyz.size()), 3);
   for (size_t k = 0; k < xyz.size(); ++k) g.node_xyz_m.row(static_cast<long>(k)) = xyz[k].transpose();
-  if (mesh.Has("y_hint")) {
+  const bool has_y_hint = mesh.Has("y_hint");
+  const std::string y_hint_where = has_y_hint ? mesh.Where("y_hint") : "";
+  if (has_y_hint) {
     const auto v = mesh.GetDoubles("y_hint", 3);
-    for (auto& e : g.elements) e.y_hint = {v[0], v[1], v[2]};
+    const Eigen::Vector3d y(v[0], v[1], v[2]);
+    if (!(y.norm() > 0)) mesh.Fail("y_hint", "is zero: it must be a vector in the local x-y plane (omit it for the default axes)");
+    for (auto& e : g.elements) e.y_hint = y;
   }
   mesh.RejectUnknownKeys();
   if (g.elements.empty()) throw InputError(mesh.Where() + ": mesh: no elements");
   const double scale = std::max(1.0, g.node_xyz_m.cwiseAbs().maxCoeff());
+  double longest = 0;
+  for (int e = 0; e < g.n_elements(); ++e) longest = std::max(longest, m.ElementLength(e));
   for (int e = 0; e < g.n_elements(); ++e) {
     const double L = m.ElementLength(e);
+    const Element& el = g.elements[static_cast<size_t>(e)];
+    const std::string ends = "nodes " + std::to_string(g.node_ids[static_cast<size_t>(el.nodes[0])]) + " and " +
+                             std::to_string(g.node_ids[static_cast<size_t>(el.nodes[1])]);
     if (!(L > 1e-12 * scale)) {
-      const auto& nodes = g.elements[static_cast<size_t>(e)].nodes;
-      throw InputError(mesh.Where() + ": mesh: element " + std::to_string(g.elements[static_cast<size_t>(e)].id) +
-                       " has zero length (nodes " + std::to_string(g.node_ids[static_cast<size_t>(nodes[0])]) + " and " +
-                       std::to_string(g.node_ids[static_cast<size_t>(nodes[1])]) + " coincide)");
+      throw InputError(mesh.Where() + ": mesh: element " + std::to_string(el.id) + " has zero length (" + ends + " coincide)");
+    }
+    if (!(L >= kMinLengthRatio * longest)) {
+      throw InputError(mesh.Where() + ": mesh: element " + std::to_string(el.id) + " (" + ends + ") is " + FormatNumber(L) +
+                       " m long, " + FormatNumber(L / longest, "%.3g") + " times the longest element (" + FormatNumber(longest) +
+                       " m): below " + FormatNumber(kMinLengthRatio) +
+                       " of it the stiffness cannot be factorised accurately (merge the two nodes, or grade the mesh)");
+    }
+    if (has_y_hint) {
+      const Eigen::Vector3d ex = (g.node_xyz_m.row(el.nodes[1]) - g.node_xyz_m.row(el.nodes[0])).transpose() / L;
+      const Eigen::Vector3d y = el.y_hint / el.y_hint.norm();
+      if (!((y - y.dot(ex) * ex).norm() > 1e-6)) {
+        throw InputError(y_hint_where + ": mesh.y_hint: (" + FormatNumber(el.y_hint.x()) + ", " + FormatNumber(el.y_hint.y()) +
+                         ", " + FormatNumber(el.y_hint.z()) + ") is parallel to element " + std::to_string(el.id) + " (" + ends +
+                         "): it must point across the element, into its local x-y plane");
+      }
     }
   }
+}
+
+// The mass of the body's elements (without point masses), kg.
+double ElementMass(const BodyModel& m) {
+  double mass = 0;
+  for (int e = 0; e < m.mesh.n_elements(); ++e) {
+    const Element& el = m.mesh.elements[static_cast<size_t>(e)];
+    const double rho = m.MaterialOf(e).rho_kg_m3;
+    if (IsSolid(el.type)) {
+      Eigen::MatrixXd xyz(static_cast<long>(el.nodes.size()), 3);
+      for (size_t k = 0; k < el.nodes.size(); ++k) xyz.row(static_cast<long>(k)) = m.mesh.node_xyz_m.row(el.nodes[k]);
+      mass += rho * SolidVolume(ShapeOf(el.type), xyz);
+    } else {
+      mass += rho * m.SectionOf(e).A_m2 * m.ElementLength(e);
+    }
+  }
+  return mass;
 }
 
 // The point of a `node` key: a mesh node or (solids) an interface id.
@@ -261,10 +333,14 @@ BodyModel ParseBodyModel(TomlTable& root) {
     TomlTable mat = root.GetTable("material");
     Material material;
     material.E_Pa = mat.GetPositive("E_Pa");
+    RequireRange(mat, "E_Pa", material.E_Pa, kMinE_Pa, kMaxE_Pa, "Pa",
+                 "rubber is about 1e6, steel 2.1e11; up to 1e18 a stiffer value stands for a rigid body");
     material.nu = mat.GetDouble("nu", 0.3);
     if (!(material.nu > -1.0 && material.nu < 0.5)) mat.Fail("nu", "Poisson ratio must lie in (-1, 0.5)");
     material.G_Pa = material.E_Pa / (2.0 * (1.0 + material.nu));
     material.rho_kg_m3 = mat.GetPositive("rho_kg_m3");
+    RequireRange(mat, "rho_kg_m3", material.rho_kg_m3, kMinRho_kg_m3, kMaxRho_kg_m3, "kg/m^3",
+                 "aerogels are about 1, steel 7850, osmium 22600");
     mat.RejectUnknownKeys();
     m.materials.push_back(material);
   }
@@ -279,10 +355,18 @@ BodyModel ParseBodyModel(TomlTable& root) {
     TomlTable mesh = root.GetTable("mesh");
     ParseFrameMesh(mesh, m);
   }
+  double element_mass = -1;  // computed at the first point mass
   for (auto& pm : root.GetTableArray("point_masses")) {
     PointMass p;
     p.node = PointOf(m, pm, "node");
     p.mass_kg = pm.GetPositive("mass_kg");
+    if (element_mass < 0) element_mass = ElementMass(m);
+    if (!(p.mass_kg <= kMaxPointMassRatio * element_mass)) {
+      pm.Fail("mass_kg", FormatNumber(p.mass_kg) + " kg is more than " + FormatNumber(kMaxPointMassRatio) +
+                             " times the mass of the body's elements (" + FormatNumber(element_mass) +
+                             " kg): the modes would lose their precision (accepted: up to " +
+                             FormatNumber(kMaxPointMassRatio * element_mass) + " kg)");
+    }
     pm.RejectUnknownKeys();
     if (p.node < m.n_nodes()) {
       m.point_masses.push_back(p);

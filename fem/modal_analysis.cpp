@@ -13,6 +13,7 @@
 #include <Spectra/SymGEigsShiftSolver.h>
 
 #include "common/error.h"
+#include "common/format.h"
 #include "fem/cholmod_solver.h"
 
 namespace flexstress::fem {
@@ -21,6 +22,9 @@ namespace {
 // Dense solves up to this many free dofs (a few seconds at most), and whenever more than a
 // quarter of all modes are asked for.
 constexpr int kDenseLimit = 1500;
+// The dense solve holds about six (n x n) matrices: 6000 free dofs take 1.7 GB; 30000 would take
+// 43 GB and end in std::bad_alloc after minutes, so such a request is refused before any work.
+constexpr int kDenseMaxDofs = 6000;
 
 struct Eigenpairs {
   Eigen::VectorXd lambda;  // ascending
@@ -238,10 +242,28 @@ ModalResult ComputeModes(const BodyModel& m, const DofMap& map, const SparseMatr
   const int n_rigid = m.free_modes ? (m.planar() ? 3 : 6) : 0;
   const int want = n_modes + n_rigid;
   const bool dense = n <= kDenseLimit || 4 * want > n;
+  const std::string body = m.file + ": body '" + m.name + "'";
+  if (n == 0) {
+    throw InputError(body + ": no free dofs: the supports hold every dof of its " + std::to_string(m.n_nodes()) +
+                     " node(s), so it has no modes (remove supports)");
+  }
+  if (dense && n > kDenseMaxDofs) {
+    const double gib = 6.0 * static_cast<double>(n) * static_cast<double>(n) * 8.0 / (1024.0 * 1024.0 * 1024.0);
+    throw InputError(m.file + ": [modes] count = " + std::to_string(n_modes) + " is more than a quarter of the " +
+                     std::to_string(n) + " free dofs' modes, which needs the dense eigensolver: about " +
+                     FormatNumber(gib, "%.3g") + " GiB at this size (it is limited to " + std::to_string(kDenseMaxDofs) +
+                     " free dofs); ask for at most " + std::to_string(std::max(1, n / 4 - n_rigid)) + " modes");
+  }
   const bool shared = factor_of_K != nullptr && !dense && !m.free_modes;
   // With a shared factorisation the reduced K is not needed (only its size).
   const SparseMatrix Kf = shared ? SparseMatrix(n, n) : map.Reduce(K);
   const SparseMatrix Mf = map.Reduce(M);
+  if (MassiveDofs(Mf) == 0) {
+    throw InputError(body + ": the free dofs carry no mass: none of its " + std::to_string(n) + " free dofs has mass" +
+                     (m.mass_kind == MassKind::kLumped ? " (a lumped mass sits on the translations, and every free dof is a rotation)"
+                                                       : "") +
+                     ", so it has no modes (free a translation, or add a point mass on a free node)");
+  }
   ModalResult r;
   Eigenpairs e;
   if (dense) {

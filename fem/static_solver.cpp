@@ -3,6 +3,7 @@
 
 #include <utility>
 
+#include "common/error.h"
 #include "fem/frame_element.h"
 
 namespace flexstress::fem {
@@ -14,6 +15,10 @@ StaticSolver::StaticSolver(const BodyModel& m, const std::vector<Support>& suppo
 
 StaticSolver::StaticSolver(const BodyModel& m, const std::vector<Support>& supports, SparseMatrix K)
     : map_(BuildDofMap(m, supports)), K_(std::move(K)), solver_(m.file + ": stiffness of body '" + m.name + "'") {
+  if (map_.n_free() == 0) {
+    throw InputError(m.file + ": body '" + m.name + "': no free dofs: the supports hold every dof of its " +
+                     std::to_string(m.n_nodes()) + " node(s), so no load can deform it (remove supports)");
+  }
   solver_.Factorize(FreeBlock(K_, map_));
 }
 

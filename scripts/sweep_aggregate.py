@@ -71,8 +71,35 @@ def write_atomic(path, write):
     os.replace(tmp, path)
 
 
+def writer_is_gone(pid, path):
+    """No process has the pid, or the one that has it started after the file was written (pids wrap)."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return True
+    except PermissionError:
+        return False
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            start_ticks = int(f.read().rsplit(")", 1)[1].split()[19])
+        with open("/proc/stat") as f:
+            boot = next(int(l.split()[1]) for l in f if l.startswith("btime"))
+    except (OSError, StopIteration, IndexError, ValueError):
+        return False
+    return boot + start_ticks / os.sysconf("SC_CLK_TCK") > os.path.getmtime(path) + 1.0
+
+
+def remove_dead_partials(d):
+    """Temporary files of killed runs (e.g. sweep_run.sh killed after its stage finished)."""
+    for path in glob.glob(os.path.join(d, "**", "*.partial-*"), recursive=True):
+        pid = path.rsplit(".partial-", 1)[1]
+        if pid.isdigit() and int(pid) != os.getpid() and writer_is_gone(int(pid), path):
+            os.remove(path)
+
+
 def main():
     d = sys.argv[1]
+    remove_dead_partials(d)
     with open(os.path.join(d, "index.json")) as f:
         meta = json.load(f)
     params = meta["parameters"]

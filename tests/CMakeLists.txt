@@ -28,7 +28,8 @@ flexstress_test(sim_tests sim/fourbar_reference_test.cpp sim/multibody_rigid_tes
 add_dependencies(sim_tests flexstress-sim)
 flexstress_test(pipeline_tests pipeline/beam_exact_test.cpp pipeline/bad_input_test.cpp pipeline/fourbar_trajectory_test.cpp
                 pipeline/fourbar_methods_test.cpp pipeline/variants_test.cpp pipeline/fourbar_stiffening_test.cpp
-                pipeline/solid_beam_test.cpp pipeline/solid_bad_input_test.cpp pipeline/one_run_fea_test.cpp)
+                pipeline/solid_beam_test.cpp pipeline/solid_bad_input_test.cpp pipeline/one_run_fea_test.cpp
+                pipeline/reliability_test.cpp)
 # The tools must exist before the CLI tests run.
 add_dependencies(pipeline_tests flexstress-fea flexstress-sim flexstress-recover flexstress-beam-exact)
 
@@ -64,3 +65,12 @@ add_test(NAME recover.plot_stress
 add_test(NAME recover.outputs
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/recover/recover_outputs_test.py ${CMAKE_BINARY_DIR}/bin
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# Design sweeps (docs/sweeps.md): stage invalidation, resume after SIGKILL, failed variants, and a
+# single-node Slurm cluster against make -j (skipped with a message without the Slurm packages).
+add_test(NAME sweep.make_and_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_test.sh ${CMAKE_BINARY_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(sweep.make_and_slurm PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+add_test(NAME sweep.slurm_local COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep/slurm_local_test.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(sweep.slurm_local PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

@@ -113,6 +113,17 @@ struct AppliedLoad {
   LoadHistory history;
 };
 
+/// Accepted IDA tolerances (docs/reliability.md). rtol below 1e-14 is within a few ulps of double
+/// precision (IDA cannot meet it); above 1e-2 the trajectory has no digits worth a stress. atol
+/// is the absolute error of every coordinate and velocity (m, rad, modal coordinates in
+/// sqrt(kg) m, and their rates per s): above 1e-2 it passes errors of a centimetre; below 1e-20
+/// its inverse, IDA's weight, nears overflow.
+inline constexpr double kMinRtol = 1e-14, kMaxRtol = 1e-2;
+inline constexpr double kMinAtol = 1e-20, kMaxAtol = 1e-2;
+/// Output steps of one run: 10^7 steps of the smallest scene hold about 2.4 GB of trajectory
+/// (10^6 steps are the benchmark, bench/recover_stream.sh); more ends in std::bad_alloc.
+inline constexpr double kMaxOutputSteps = 1e7;
+
 struct TimeSettings {
   double t_end_s = 0;
   double output_step_s = 0;

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "common/error.h"
 
@@ -43,7 +44,11 @@ struct IdaIntegrator::Impl {
     if (flag < 0) {
       char buf[64];
       std::snprintf(buf, sizeof buf, "%.9g", t);
-      throw NumericalError(what + ": IDA " + call + " failed at t = " + buf + " s: " + IDAGetReturnFlagName(flag));
+      // SUNDIALS mallocs the name and leaves it to the caller to free (a leak on every IDA failure).
+      char* name = IDAGetReturnFlagName(flag);
+      const std::string flag_name = name ? name : std::to_string(flag);
+      std::free(name);
+      throw NumericalError(what + ": IDA " + call + " failed at t = " + buf + " s: " + flag_name);
     }
   }
 };

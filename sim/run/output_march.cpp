@@ -3,10 +3,22 @@
 
 #include <cmath>
 
+#include "common/error.h"
+#include "common/format.h"
+#include "sim/model/scene_model.h"
+
 namespace flexstress::sim {
 
 Eigen::VectorXd OutputTimes(double t_end_s, double output_step_s) {
-  const long n_out = static_cast<long>(std::floor(t_end_s / output_step_s + 1e-9)) + 1;
+  // The scene reader refuses more than kMaxOutputSteps with the keys; this guards the conversion
+  // to long (undefined for 1e300 / 1e-3) for any other caller.
+  const double count = std::floor(t_end_s / output_step_s + 1e-9) + 1;
+  if (!(count >= 1 && count <= kMaxOutputSteps)) {
+    throw InputError("t_end_s = " + FormatNumber(t_end_s) + " s with output_step_s = " + FormatNumber(output_step_s) +
+                     " s gives " + FormatNumber(count, "%.3g") + " output steps; expected 1 to " +
+                     FormatNumber(kMaxOutputSteps, "%.0e"));
+  }
+  const long n_out = static_cast<long>(count);
   Eigen::VectorXd times(n_out);
   for (long k = 0; k < n_out; ++k) times[k] = static_cast<double>(k) * output_step_s;
   return times;

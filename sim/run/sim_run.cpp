@@ -11,6 +11,7 @@
 #include "common/trajectory_csv.h"
 #include "common/trajectory_file.h"
 #include "sim/dynamics/body.h"
+#include "sim/model/scene_model.h"
 #include "sim/run/simulation.h"
 #include "sim/scene/scene_reader.h"
 
@@ -91,6 +92,13 @@ void SimOptions::Validate() const {
   if (output_path.empty()) throw InputError("--output: an output file is required");
   if (rtol && !(*rtol > 0 && std::isfinite(*rtol))) throw InputError("--rtol must be finite and > 0, got " + Fmt(*rtol));
   if (atol && !(*atol > 0 && std::isfinite(*atol))) throw InputError("--atol must be finite and > 0, got " + Fmt(*atol));
+  if (rtol && !(*rtol >= kMinRtol && *rtol <= kMaxRtol)) {
+    throw InputError("--rtol " + Fmt(*rtol) + " is outside the accepted range [" + Fmt(kMinRtol) + ", " + Fmt(kMaxRtol) + "]");
+  }
+  if (atol && !(*atol >= kMinAtol && *atol <= kMaxAtol)) {
+    throw InputError("--atol " + Fmt(*atol) + " is outside the accepted range [" + Fmt(kMinAtol) + ", " + Fmt(kMaxAtol) +
+                     "] (m, rad, modal coordinates in sqrt(kg) m, and their rates)");
+  }
   if (csv_path.empty() != csv_body.empty()) throw InputError("--csv needs BODY=PATH");
   if (!formulation.empty() && formulation != "auto" && formulation != "planar" && formulation != "spatial") {
     throw InputError("--formulation: expected auto, planar or spatial, got '" + formulation + "'");

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "common/error.h"
+#include "common/format.h"
 #include "sim/scene/body_reader.h"
 #include "sim/scene/formulation.h"
 #include "sim/scene/joint_reader.h"
@@ -43,8 +44,30 @@ void ParseTime(TomlTable& t, const MultibodyModel& m, TimeSettings& time) {
   if (t.Has("output_step_s") == t.Has("outputs_per_cycle")) t.Fail("", "give exactly one of output_step_s or outputs_per_cycle");
   time.output_step_s = t.Has("output_step_s") ? t.GetPositive("output_step_s")
                                               : need_period("outputs_per_cycle") / t.GetPositive("outputs_per_cycle");
+  // t_end / output_step in double: the count is checked before it becomes an integer (t_end_s =
+  // 1e300 overflowed the conversion in OutputTimes).
+  const double n_out = std::floor(time.t_end_s / time.output_step_s + 1e-9) + 1;
+  if (!(n_out <= kMaxOutputSteps)) {
+    const std::string end_key = t.Has("t_end_s") ? "t_end_s" : "t_end_cycles";
+    const std::string step_key = t.Has("output_step_s") ? "output_step_s" : "outputs_per_cycle";
+    const std::string from = end_key == "t_end_s" && step_key == "output_step_s" ? "" : " (from " + end_key + " and " + step_key + ")";
+    t.Fail(end_key, "t_end_s = " + FormatNumber(time.t_end_s) + " s with output_step_s = " + FormatNumber(time.output_step_s) +
+                        " s" + from + " gives " + FormatNumber(n_out, "%.3g") +
+                        " output steps, more than the limit of " + FormatNumber(kMaxOutputSteps, "%.0e") +
+                        ": shorten the run or coarsen the output step");
+  }
   time.rtol = t.GetPositive("rtol", 1e-8);
+  if (!(time.rtol >= kMinRtol && time.rtol <= kMaxRtol)) {
+    t.Fail("rtol", FormatNumber(time.rtol) + " is outside the accepted range [" + FormatNumber(kMinRtol) + ", " +
+                       FormatNumber(kMaxRtol) + "] (below it double precision cannot meet it, above it the trajectory has "
+                       "no digits)");
+  }
   time.atol = t.GetPositive("atol", 1e-10);
+  if (!(time.atol >= kMinAtol && time.atol <= kMaxAtol)) {
+    t.Fail("atol", FormatNumber(time.atol) + " is outside the accepted range [" + FormatNumber(kMinAtol) + ", " +
+                       FormatNumber(kMaxAtol) + "] (the absolute error of every coordinate and velocity: m, rad, modal "
+                       "coordinates in sqrt(kg) m, and their rates)");
+  }
   time.max_order = static_cast<int>(t.GetInt("max_order", 4));
   if (time.max_order < 1 || time.max_order > 5) t.Fail("max_order", "the BDF order limit must be 1 to 5");
   t.RejectUnknownKeys();

@@ -46,7 +46,7 @@ check '[ -s "$W/local/sweep.png" ] && [ -s "$W/local/aggregate.h5" ] && [ -s "$W
   "plot, HDF5 aggregate and index written"
 
 # 2. Stage invalidation, planned with make -n on the finished sweep.
-cp -r "$W/local" "$W/inval"
+cp -a "$W/local" "$W/inval"  # -a: keep the times make compares
 spec "$W/b.toml" "$SPEEDS, 460.0"
 M -n sweep-variants SWEEP="$W/b.toml" SWEEP_DIR="$W/inval" > "$W/plan.txt" 2>&1
 check '[ "$(grep -c "flexstress-sim" "$W/plan.txt")" -eq 2 ] && [ "$(grep -c "flexstress-recover" "$W/plan.txt")" -eq 2 ] && ! grep -q "flexstress-fea" "$W/plan.txt"' \
