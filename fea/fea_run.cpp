@@ -112,6 +112,7 @@ ModesSummary RunModes(const ModesOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   options.Validate();
   RemoveStaleOutput(options.output_path);
+  if (!options.influence_path.empty()) RemoveStaleOutput(options.influence_path);
   Progress progress(options.quiet, "flexstress-fea modes");
   const fem::BodyModel model = fem::LoadBodyModel(options.model_path, ParseOverrides(options.overrides));
   const int n_modes = options.n_modes > 0 ? options.n_modes : model.n_modes;
@@ -200,6 +201,8 @@ ModesSummary RunModes(const ModesOptions& options) {
   }
   s.seconds = Seconds(t0);
   const SummaryRecord record = s.Record();
+  // With --influence both files or none, the modes file (-o) renamed last (file-formats.md §1.7).
+  OutputTransaction outputs(options.output_path);
   WriteModesFile(options.output_path, d, {"flexstress-fea modes", options.Describe(), record});
   PrintSummary(progress, record);
   progress.Line("wrote " + options.output_path + " (fingerprint " + d.fingerprint + ")");
@@ -213,6 +216,7 @@ ModesSummary RunModes(const ModesOptions& options) {
                    solver_seconds, influence_progress, options.influence_path, std::chrono::steady_clock::now(),
                    [&](const SummaryRecord& r) { return Provenance{"flexstress-fea modes --influence", options.Describe(), r}; });
   }
+  outputs.Commit();
   return s;
 }
 

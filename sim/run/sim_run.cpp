@@ -107,7 +107,14 @@ void SimOptions::Validate() const {
   std::vector<std::string> inputs = {scene_path};
   for (const auto& kv : modes_overrides) inputs.push_back(kv.second);
   RequireDistinctOutput(output_path, inputs);
-  if (!csv_path.empty()) RequireDistinctOutput(csv_path, inputs);
+  if (!csv_path.empty()) {
+    RequireDistinctOutput(csv_path, inputs);
+    try {
+      RequireDistinctOutput(csv_path, {output_path});
+    } catch (const InputError&) {
+      throw InputError("--csv: '" + csv_path + "' is also the trajectory file (-o); give two files");
+    }
+  }
 }
 
 std::string SimOptions::Describe() const {
@@ -197,8 +204,11 @@ SimSummary RunSim(const SimOptions& options) {
                                                                    : "linear"));
   }
   const SummaryRecord record = summary.Record();
+  // All outputs or none, the trajectory (the make target) renamed last (file-formats.md §1.7).
+  OutputTransaction outputs(options.output_path);
   WriteTrajectoryFile(options.output_path, tr, {"flexstress-sim", options.Describe(), record});
   if (!options.csv_path.empty()) WriteTrajectoryCsv(options.csv_path, tr, options.csv_body);
+  outputs.Commit();
   PrintSummary(progress, record);
   progress.Line("wrote " + options.output_path);
   return summary;

@@ -177,6 +177,22 @@ def main():
             f.write("half")
         run(base + pts + ["-o", p("stress.h5"), "-q"])
         check(not os.path.exists(stale), "a dead run's .partial file is cleaned up")
+        # A fibre offset of 1e300 m gives non-finite stresses: refused before anything is written.
+        with open(p("far_points.toml"), "w") as f:
+            f.write('[[points]]\nname = "far"\nbody = "beam"\nelement = 10\nxi = 1.0\ny_m = 1e300\nz_m = 0.0\n')
+        r = run(base + ["--points", p("far_points.toml"), "-o", p("far.h5"), "-q"], expect_ok=False)
+        check(r.returncode != 0 and "point 'far'" in r.stderr and "at step" in r.stderr and not os.path.exists(p("far.h5")),
+              f"a non-finite stress is refused naming the point ({r.stderr.strip()})")
+        # sim: -o and --csv naming one file, and a --csv that fails, leave no trajectory.
+        step_scene = os.path.join(BEAM, "scenes", "step.toml")
+        r = run([sim, "--scene", step_scene, "--modes", f"beam={p('modes.h5')}", "-o", p("same.h5"),
+                 "--csv", f"beam={p('same.h5')}", "-q"], expect_ok=False)
+        check(r.returncode != 0 and "also the trajectory file" in r.stderr and not os.path.exists(p("same.h5")),
+              f"sim -o equal to --csv refused ({r.stderr.strip()})")
+        r = run([sim, "--scene", step_scene, "--modes", f"beam={p('modes.h5')}", "-o", p("half.h5"),
+                 "--csv", "beam=" + os.path.join(p("plain_file"), "t.csv"), "-q"], expect_ok=False)
+        check(r.returncode != 0 and not [n for n in os.listdir(work) if n.startswith("half.h5")],
+              f"sim: a failing --csv leaves no trajectory ({r.stderr.strip()})")
         # An empty time range: a CSV trajectory with its header lines and no rows.
         run([sim, "--scene", os.path.join(BEAM, "scenes", "step.toml"), "--modes", f"beam={p('modes.h5')}",
              "-o", p("step.h5"), "--csv", f"beam={p('step.csv')}", "-q"])
