@@ -3,7 +3,7 @@
 # beam, solids), assembly, couplings, CHOLMOD, modes (dense or Spectra) and static solves. fea builds modes and influence files on it, sim its nodal-beam bodies, recover
 # the nodal-beam resultants.
 add_library(flexstress_fem
-  assembly.cpp body_model.cpp cholmod_solver.cpp corotational_beam.cpp dof_map.cpp element_kind.cpp frame_element.cpp
+  assembly.cpp body_model.cpp cholmod_solver.cpp corotational_beam.cpp corotational_beam_3d.cpp dof_map.cpp element_kind.cpp frame_element.cpp
   mesh_abaqus.cpp mesh_file.cpp mesh_gmsh.cpp modal_analysis.cpp solid_element.cpp solid_mesh.cpp solid_shape.cpp solid_stress.cpp
   static_solver.cpp static_supports.cpp surface_loads.cpp)
 add_library(flexstress::fem ALIAS flexstress_fem)

@@ -17,7 +17,7 @@ flexstress_test(common_tests common/toml_table_test.cpp common/toml_overrides_te
                 common/corrupt_files_test.cpp)
 flexstress_test(fem_tests fem/beam_frequencies_test.cpp fem/static_test.cpp fem/corotational_beam_test.cpp
                 fem/solid_element_test.cpp fem/solid_model_test.cpp fem/nafems_test.cpp fem/element_batches_test.cpp
-                fem/mode_signs_test.cpp)
+                fem/mode_signs_test.cpp fem/corotational_beam_3d_test.cpp)
 target_link_libraries(fem_tests PRIVATE OpenMP::OpenMP_CXX)  # element_batches_test runs the loop in parallel
 flexstress_test(recover_tests recover/identities_test.cpp recover/axial_indicator_test.cpp recover/stiffened_beam_column_test.cpp
                 recover/solid_recovery_test.cpp recover/stress_measures_test.cpp recover/fatigue_test.cpp
