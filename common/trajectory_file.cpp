@@ -56,12 +56,13 @@ void ValidateTrajectory(const TrajectoryData& t, const std::string& file) {
     }
     if (b.nodal_beam()) {
       const NodalBeamStates& nb = b.nodal;
-      check(nb.q, 3L * nb.n_nodes(), p + "node_q");
-      check(nb.v, 3L * nb.n_nodes(), p + "node_v");
+      check(nb.q, static_cast<long>(nb.coordinates_per_node()) * nb.n_nodes(), p + "node_q");
+      check(nb.v, static_cast<long>(nb.velocities_per_node()) * nb.n_nodes(), p + "node_v");
       const long n_el = nb.elements.size();
+      const Eigen::MatrixXd& frames = nb.spatial ? nb.element_axes : nb.element_angles_rad;
       if (nb.elements.length_m.size() != n_el || nb.element_node_a.size() != static_cast<size_t>(n_el) ||
-          nb.element_node_b.size() != static_cast<size_t>(n_el) || nb.element_angles_rad.rows() != n_el ||
-          nb.element_angles_rad.cols() != 2) {
+          nb.element_node_b.size() != static_cast<size_t>(n_el) || frames.rows() != n_el ||
+          frames.cols() != (nb.spatial ? 18 : 2) || (nb.spatial && nb.element_GJ_Nm2.size() != n_el)) {
         throw InputError(file + ": " + p + "element tables need " + std::to_string(n_el) + " rows each");
       }
       for (long e = 0; e < n_el; ++e) {
@@ -114,12 +115,23 @@ void WriteTrajectoryFile(const std::string& path, const TrajectoryData& t, const
         const NodalBeamStates& nb = b.nodal;
         w.Attr(g, "model_hash", nb.model_hash);
         w.Ints(g + "/node_ids", nb.node_ids);
-        w.Matrix(g + "/node_q", nb.q, "m, m, rad per node (x, y, frame angle), inertial");
-        w.Matrix(g + "/node_v", nb.v, "m/s, m/s, rad/s per node");
+        w.Attr(g, "layout", nb.spatial ? "spatial" : "planar");
+        if (nb.spatial) {
+          w.Matrix(g + "/node_q", nb.q, "m, m, m, unit quaternion w, x, y, z (node frame -> inertial) per node");
+          w.Matrix(g + "/node_v", nb.v, "m/s (inertial), rad/s (node frame) per node");
+        } else {
+          w.Matrix(g + "/node_q", nb.q, "m, m, rad per node (x, y, frame angle), inertial");
+          w.Matrix(g + "/node_v", nb.v, "m/s, m/s, rad/s per node");
+        }
         WriteElementTable(w, g, nb.elements);
         w.Ints(g + "/element_node_a", nb.element_node_a);
         w.Ints(g + "/element_node_b", nb.element_node_b);
-        w.Matrix(g + "/element_angles_rad", nb.element_angles_rad, "rad");
+        if (nb.spatial) {
+          w.Matrix(g + "/element_axes", nb.element_axes, "element axes at rest in node a's then b's frame, row-major");
+          w.Vector(g + "/element_GJ_Nm2", nb.element_GJ_Nm2, "N m^2");
+        } else {
+          w.Matrix(g + "/element_angles_rad", nb.element_angles_rad, "rad");
+        }
       } else {
         if (b.rd.size()) w.Matrix(g + "/rd", b.rd, "m/s");
         w.Matrix(g + "/rdd", b.rdd, "m/s^2");
@@ -173,13 +185,22 @@ TrajectoryData ReadTrajectoryFile(const std::string& path) {
       nb.model_hash = r.AttrString(g, "model_hash");
       nb.node_ids = r.Ints(g + "/node_ids");
       if (nb.node_ids.empty()) r.Fail(g + "/node_ids", "a nodal beam needs nodes");
-      nb.q = r.Matrix(g + "/node_q", n, 3L * nb.n_nodes());
-      nb.v = r.Matrix(g + "/node_v", n, 3L * nb.n_nodes());
+      // Files written before spatial nodal beams have no layout: planar.
+      const std::string layout = r.HasAttr(g, "layout") ? r.AttrString(g, "layout") : "planar";
+      if (layout != "planar" && layout != "spatial") r.Fail(g, "layout is '" + layout + "', expected planar or spatial");
+      nb.spatial = layout == "spatial";
+      nb.q = r.Matrix(g + "/node_q", n, static_cast<long>(nb.coordinates_per_node()) * nb.n_nodes());
+      nb.v = r.Matrix(g + "/node_v", n, static_cast<long>(nb.velocities_per_node()) * nb.n_nodes());
       nb.elements = ReadElementTable(r, g, true);
       const long n_el = nb.elements.size();
       nb.element_node_a = r.Ints(g + "/element_node_a", n_el);
       nb.element_node_b = r.Ints(g + "/element_node_b", n_el);
-      nb.element_angles_rad = r.Matrix(g + "/element_angles_rad", n_el, 2);
+      if (nb.spatial) {
+        nb.element_axes = r.Matrix(g + "/element_axes", n_el, 18);
+        nb.element_GJ_Nm2 = r.Vector(g + "/element_GJ_Nm2", n_el);
+      } else {
+        nb.element_angles_rad = r.Matrix(g + "/element_angles_rad", n_el, 2);
+      }
     } else if (kind == "rigid" || kind == "flexible") {
       if (r.Exists(g + "/rd")) b.rd = r.Matrix(g + "/rd", n, 3);  // optional: absent before it was stored
       b.rdd = r.Matrix(g + "/rdd", n, 3);

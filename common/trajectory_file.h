@@ -27,17 +27,29 @@ struct Attachment {
   Eigen::MatrixXd moment_Nm;   ///< (n_t x 3), zeros where the joint transmits no moment
 };
 
-/// A nodal-beam body (planar co-rotational elements, fem/corotational_beam.h): node states and
-/// the element data that turns them into resultants. Inertial frame.
+/// A nodal-beam body (co-rotational elements: planar, fem/corotational_beam.h, or spatial,
+/// fem/corotational_beam_3d.h): node states and the element data that turns them into
+/// resultants. Inertial frame.
 struct NodalBeamStates {
   std::string model_hash;             ///< body model the beam was built from (fem::ModelHash)
   std::vector<std::int64_t> node_ids;  ///< (n_nodes)
-  Eigen::MatrixXd q;                  ///< (n_t x 3 n_nodes): x, y (m) and frame angle (rad) of each node
-  Eigen::MatrixXd v;                  ///< (n_t x 3 n_nodes): their rates (m/s, rad/s)
+  /// Planar: (n_t x 3 n_nodes) x, y (m) and frame angle (rad) of each node. Spatial: (n_t x 7
+  /// n_nodes) x, y, z (m) and the unit quaternion (w, x, y, z) node frame -> inertial.
+  Eigen::MatrixXd q;
+  /// Planar: (n_t x 3 n_nodes) their rates (m/s, rad/s). Spatial: (n_t x 6 n_nodes) velocity
+  /// (m/s, inertial) and angular velocity (rad/s, node frame).
+  Eigen::MatrixXd v;
   ElementTable elements;              ///< ids, sections (E, A, I, extreme fibres) and rest lengths
   std::vector<std::int64_t> element_node_a, element_node_b;  ///< (n_el) end node ids
-  Eigen::MatrixXd element_angles_rad;  ///< (n_el x 2) element direction at rest in node a's and b's frame
+  bool spatial = false;
+  Eigen::MatrixXd element_angles_rad;  ///< planar: (n_el x 2) element direction at rest in node a's and b's frame
+  /// Spatial: (n_el x 18) the element axes at rest (columns x, y, z) in node a's frame, then in
+  /// node b's, each 3 x 3 row-major.
+  Eigen::MatrixXd element_axes;
+  Eigen::VectorXd element_GJ_Nm2;  ///< spatial: (n_el) torsional stiffness (the section table has no G, J)
 
+  int coordinates_per_node() const { return spatial ? 7 : 3; }
+  int velocities_per_node() const { return spatial ? 6 : 3; }
   int n_nodes() const { return static_cast<int>(node_ids.size()); }
 };
 

@@ -6,6 +6,7 @@
 
 #include "sim/dynamics/floating_body.h"
 #include "sim/dynamics/nodal_beam_body.h"
+#include "sim/dynamics/spatial_nodal_beam_body.h"
 
 namespace flexstress::sim {
 
@@ -61,7 +62,10 @@ void Body::AddLocalPositionJacobian(const BodyState&, const std::vector<bool>&, 
 std::vector<bool> Body::ErrorTestMask() const { return std::vector<bool>(static_cast<size_t>(nv()), true); }
 
 std::unique_ptr<const Body> MakeBody(const SceneBody& model, Formulation f) {
-  if (model.kind == BodyKind::kNodalBeam) return std::make_unique<NodalBeamBody>(&model);
+  if (model.kind == BodyKind::kNodalBeam) {
+    if (f == Formulation::kSpatial) return std::make_unique<SpatialNodalBeamBody>(&model);
+    return std::make_unique<NodalBeamBody>(&model);
+  }
   return std::make_unique<FloatingBody>(&model, f);
 }
 

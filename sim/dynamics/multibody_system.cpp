@@ -30,7 +30,8 @@ MultibodySystem::MultibodySystem(const MultibodyModel& model, Formulation f, Row
     : model_(model), f_(f), constraints_(model.joints, model.drivers, f), rows_(std::move(rows)) {
   for (const auto& b : model_.bodies) {
     bodies_.push_back(MakeBody(b, f));
-    sparse_ = sparse_ || b.kind == BodyKind::kNodalBeam;
+    // Planar nodal beams have their node-structured pattern (JacobianPattern); spatial ones are dense.
+    sparse_ = sparse_ || (b.kind == BodyKind::kNodalBeam && f == Formulation::kPlanar);
   }
   for (const auto& b : bodies_) {
     q_off_.push_back(nq_);
@@ -196,6 +197,20 @@ void MultibodySystem::Jacobian(double t, double cj, const Eigen::Ref<const Eigen
     // The other positions of the body reach only its own forces.
     const std::vector<bool> whole(full_difference_.begin() + qo, full_difference_.begin() + qo + body.nq());
     body.AddLocalPositionJacobian(s[b], whole, J.block(nq_ + vo, qo, body.nv(), body.nq()));
+    if (!body.IdentityKinematics()) {
+      // The kinematic rows of those positions: q' - T_q(q) w is linear in q, so one difference is exact.
+      const Eigen::VectorXd w = y.segment(nq_ + vo, body.nv()) + c.C.middleCols(vo, body.nv()).transpose() *
+                                                                     y.segment(nq_ + nv_ + nc, nc);
+      Eigen::VectorXd qb = y.segment(qo, body.nq());
+      const Eigen::VectorXd rate0 = body.PositionRate(qb, w);
+      for (int j = 0; j < body.nq(); ++j) {
+        if (whole[static_cast<size_t>(j)]) continue;
+        const double q0 = qb[j];
+        qb[j] = q0 + 1.0;
+        J.block(qo, qo + j, body.nq(), 1) -= body.PositionRate(qb, w) - rate0;
+        qb[j] = q0;
+      }
+    }
     // Velocities: the kinematic rows (-T_q) and the velocity constraints (C) are linear in v,
     // exact; the body's own forces (quadratic velocity, damping) from the body.
     const auto qb = y.segment(qo, body.nq());

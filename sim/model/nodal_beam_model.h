@@ -11,6 +11,7 @@
 
 #include "common/element_table.h"
 #include "fem/corotational_beam.h"
+#include "fem/corotational_beam_3d.h"
 
 namespace flexstress::sim {
 
@@ -21,7 +22,14 @@ struct NodalBeamModel {
   Eigen::MatrixXd node_xyz_m;  ///< (n x 3) body frame at rest
   Eigen::VectorXd node_mass_kg;       ///< lumped: half of each element, plus point masses
   Eigen::VectorXd node_rotary_kg_m2;  ///< half of each element's rho I L (Rayleigh beam)
-  std::vector<fem::CorotationalElement> elements;
+  std::vector<fem::CorotationalElement> elements;  ///< planar elements (planar_frame models)
+  /// Spatial elements (fem/corotational_beam_3d.h), for the spatial formulation: built when the
+  /// sections and materials give Iy, Iz, J and G; otherwise `spatial_refusal` says what is missing.
+  std::vector<fem::SpatialCorotationalElement> spatial_elements;
+  std::string spatial_refusal;
+  /// (n) rotary inertia of each node in its own frame (kg m^2): half of each element's rho diag(Iy +
+  /// Iz, Iy, Iz) L in its axes. The spatial body's; the planar one uses node_rotary_kg_m2.
+  std::vector<Eigen::Matrix3d> node_inertia_kg_m2;
   Eigen::VectorXd element_mass_kg;     ///< (n_el) rho A L
   Eigen::VectorXd element_rotary_kg_m2;  ///< (n_el) rho I L
   ElementTable element_table;  ///< ids, sections and lengths, as the trajectory file stores them

@@ -48,8 +48,18 @@ Formulation ChooseFormulation(const MultibodyModel& m, const std::string& reques
   if (f == Formulation::kSpatial) {
     for (const auto& b : m.bodies) {
       if (b.kind != BodyKind::kNodalBeam) continue;
-      throw InputError(m.file + ": nodal beam '" + b.name + "' needs the planar formulation, but the scene is spatial (" +
-                       reason + "); nodal beams are planar co-rotational elements in this version");
+      const std::string why_spatial = " (the scene is spatial: " + reason + ")";
+      if (b.nodal.spatial_elements.empty()) {
+        throw InputError(m.file + ": nodal beam '" + b.name + "' cannot be spatial" + why_spatial + ": " + b.nodal.spatial_refusal);
+      }
+      if (b.nodal.consistent_mass) {
+        throw InputError(m.file + ": nodal beam '" + b.name + "': mass = \"consistent\" is planar only; a spatial nodal "
+                         "beam has lumped node masses and rotary inertias" + why_spatial);
+      }
+      if (b.static_preload) {
+        throw InputError(m.file + ": nodal beam '" + b.name + "': static_preload is planar only in this version" +
+                         why_spatial);
+      }
     }
   }
   return f;

@@ -17,7 +17,13 @@ NodalBeamModel FromBodyModel(const fem::BodyModel& fm) {
   nb.node_xyz_m = fm.mesh.node_xyz_m;
   nb.node_mass_kg = fem::LumpedNodeMass(fm);
   nb.node_rotary_kg_m2 = Eigen::VectorXd::Zero(fm.n_nodes());
-  nb.elements = fem::CorotationalElements(fm);
+  if (fm.planar()) nb.elements = fem::CorotationalElements(fm);
+  try {
+    nb.spatial_elements = fem::SpatialCorotationalElements(fm);
+  } catch (const InputError& e) {
+    nb.spatial_refusal = e.what();
+  }
+  nb.node_inertia_kg_m2.assign(static_cast<size_t>(fm.n_nodes()), Eigen::Matrix3d::Zero());
   const int n_el = fm.mesh.n_elements();
   nb.element_mass_kg.resize(n_el);
   nb.element_rotary_kg_m2.resize(n_el);
@@ -25,17 +31,26 @@ NodalBeamModel FromBodyModel(const fem::BodyModel& fm) {
   nb.element_table.section.resize(n_el, kNumSectionColumns);
   nb.element_table.length_m.resize(n_el);
   for (int k = 0; k < n_el; ++k) {
-    const fem::CorotationalElement& e = nb.elements[static_cast<size_t>(k)];
+    const fem::Element& fe = fm.mesh.elements[static_cast<size_t>(k)];
+    const int node_a = fe.nodes[0], node_b = fe.nodes[1];
+    const double length_m = fm.ElementLength(k);
     const fem::Section& s = fm.SectionOf(k);
     const double rho = fm.MaterialOf(k).rho_kg_m3;
-    nb.element_mass_kg[k] = rho * s.A_m2 * e.length_m;
+    nb.element_mass_kg[k] = rho * s.A_m2 * length_m;
     // Rotary inertia of the section (Rayleigh beam): negligible in the response of a slender
     // beam, but it keeps the node rotations from being massless.
-    nb.element_rotary_kg_m2[k] = rho * s.Iz_m4 * e.length_m;
-    nb.node_rotary_kg_m2[e.node_a] += 0.5 * nb.element_rotary_kg_m2[k];
-    nb.node_rotary_kg_m2[e.node_b] += 0.5 * nb.element_rotary_kg_m2[k];
+    nb.element_rotary_kg_m2[k] = rho * s.Iz_m4 * length_m;
+    nb.node_rotary_kg_m2[node_a] += 0.5 * nb.element_rotary_kg_m2[k];
+    nb.node_rotary_kg_m2[node_b] += 0.5 * nb.element_rotary_kg_m2[k];
+    if (!nb.spatial_elements.empty()) {
+      const Eigen::Matrix3d& axes = nb.spatial_elements[static_cast<size_t>(k)].axes_in_a;  // = in b at rest
+      const Eigen::Vector3d diag(s.Iy_m4 + s.Iz_m4, s.Iy_m4, s.Iz_m4);
+      const Eigen::Matrix3d J = 0.5 * rho * length_m * axes * diag.asDiagonal() * axes.transpose();
+      nb.node_inertia_kg_m2[static_cast<size_t>(node_a)] += J;
+      nb.node_inertia_kg_m2[static_cast<size_t>(node_b)] += J;
+    }
     nb.element_table.section.row(k) << fm.MaterialOf(k).E_Pa, s.A_m2, s.Iy_m4, s.Iz_m4, s.y_extreme_m, s.z_extreme_m;
-    nb.element_table.length_m[k] = e.length_m;
+    nb.element_table.length_m[k] = length_m;
   }
   return nb;
 }
@@ -59,11 +74,8 @@ double FirstFrequency(TomlTable& b, const fem::BodyModel& fm) {
 void ParseNodalBeam(TomlTable& b, const std::string& base_dir, SceneBody& body) {
   const std::string path = ResolvePath(base_dir, b.GetString("model"));
   const fem::BodyModel fm = fem::LoadBodyModel(path);
-  if (!fm.planar()) {
-    b.Fail("model", path + " is a spatial frame; nodal beams are planar co-rotational elements (planar_frame models) "
-                           "in this version: model the body as a flexible (modal) body, or in the x-y plane");
-  }
   NodalBeamModel nb = FromBodyModel(fm);
+  if (!fm.planar() && nb.spatial_elements.empty()) b.Fail("model", nb.spatial_refusal);
   nb.model_path = path;
   nb.model_hash = fem::ModelHash(fm);
   nb.consistent_mass =
@@ -78,6 +90,7 @@ void ParseNodalBeam(TomlTable& b, const std::string& base_dir, SceneBody& body) 
   body.fingerprint = nb.model_hash;
   body.node_ids = nb.node_ids;
   body.node_xyz_m = nb.node_xyz_m;
+  body.planar_modes = fm.planar();  // a spatial frame model makes the scene spatial
   body.nodal = std::move(nb);
 }
 

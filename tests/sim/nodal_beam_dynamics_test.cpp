@@ -55,8 +55,14 @@ TEST(NodalBadInput, RefusalsNameTheItem) {
   };
   const Case cases[] = {
       {"joint on a node the beam lacks", ReplaceFirst(scene, "node2 = 1", "node2 = 99"), "", "nodal beam 'link' has no node 99"},
-      {"spatial scene", ReplaceFirst(scene, "[time]", "gravity_m_s2 = [0, 0, -9.81]\n[time]"), "",
-       "nodal beam 'link' needs the planar formulation"},
+      {"consistent mass in a spatial scene",
+       ReplaceFirst(ReplaceFirst(scene, "[time]", "gravity_m_s2 = [0, 0, -9.81]\n[time]"), "model = \"soft.toml\"",
+                    "model = \"soft.toml\"\nmass = \"consistent\""),
+       "", "nodal beam 'link': mass = \"consistent\" is planar only"},
+      {"static preload in a spatial scene",
+       ReplaceFirst(ReplaceFirst(scene, "[time]", "gravity_m_s2 = [0, 0, -9.81]\n[time]"), "model = \"soft.toml\"",
+                    "model = \"soft.toml\"\nstatic_preload = true"),
+       "", "static_preload is planar only"},
       {"--modes on a nodal beam", scene, "--modes link=x.h5", "is a nodal beam, which has no modes file"},
       {"damping without supports", ReplaceFirst(scene, "model = \"soft.toml\"", "model = \"free.toml\"\ndamping_ratio = 0.02"), "",
        "give damping_omega_rad_s"},
