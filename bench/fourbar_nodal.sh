@@ -6,14 +6,16 @@
 # the default sparse linear algebra (KLU) and, up to DENSE_MAX elements, with the dense LU
 # (linear_solver = "dense", the only one before issue 11), each with its ratio to the baseline,
 # and the change of the midspan stresses over the steady (6th) cycle between successive
-# refinements, in percent of the stress range.
-# Usage: [ELEMENTS="4 8 16 32 64"] [DENSE_MAX=32] bench/fourbar_nodal.sh [build-dir]
+# refinements, in percent of the stress range. Up to SPATIAL_MAX elements it also runs the same
+# scene in the spatial formulation (spatial co-rotational beams, 6 dofs per node, dense LU).
+# Usage: [ELEMENTS="4 8 16 32 64"] [DENSE_MAX=32] [SPATIAL_MAX=16] bench/fourbar_nodal.sh [build-dir]
 set -euo pipefail
 BUILD=${1:-build}
 SIM=$BUILD/bin/flexstress-sim
 PY=${PY:-/usr/bin/python3}
 ELEMENTS=${ELEMENTS:-4 8 16 32 64}
 DENSE_MAX=${DENSE_MAX:-32}
+SPATIAL_MAX=${SPATIAL_MAX:-16}
 DIR=$(mktemp -d /tmp/flexstress-bench.XXXXXX)
 trap 'rm -rf "$DIR"' EXIT
 make -s -f Makefile.pipeline BUILD="$BUILD" runs/fourbar/coupler/modes.h5 runs/fourbar/follower/modes.h5 QUIET=-q > /dev/null
@@ -26,7 +28,8 @@ seconds() { sed -E 's/.* ([0-9.e+-]+) s; max constraint.*/\1/' <<< "$1"; }
 steps() { sed -E 's/.*: ([0-9]+) steps.*/\1/' <<< "$1"; }
 line=$("$SIM" --scene "$SCENE" $MODES -o "$DIR/modal.h5" 2>&1 | grep 'integrated to')
 base=$(seconds "$line")
-printf '%-22s %10s %8s %8s %12s %8s %8s\n' "links" "sim [s]" "steps" "ratio" "dense LU [s]" "steps" "ratio"
+printf '%-22s %10s %8s %8s %12s %8s %8s %12s %8s %8s\n' "links" "sim [s]" "steps" "ratio" "dense LU [s]" "steps" "ratio" \
+  "spatial [s]" "steps" "ratio"
 printf '%-22s %10.3f %8d %8.2f\n' "modal, 2 modes" "$base" "$(steps "$line")" 1
 ratio() { awk -v a="$1" -v b="$base" 'BEGIN { printf "%.2f", a / b }'; }
 # The nodal runs are the pipeline's own rules (Makefile.pipeline: the link models and the scene
@@ -44,8 +47,15 @@ for n in $ELEMENTS; do
     dline=$(eval "$cmd" 2>&1 | grep 'integrated to')
     dense=$(seconds "$dline") dense_steps=$(steps "$dline") dense_ratio=$(ratio "$dense")
   fi
-  printf '%-22s %10.3f %8d %8.2f %12s %8s %8s\n' "nodal, $n elements" "$s" "$(steps "$line")" "$(ratio "$s")" \
-    "$dense" "$dense_steps" "$dense_ratio"
+  spatial="" spatial_steps="" spatial_ratio=""
+  if [ "$n" -le "$SPATIAL_MAX" ]; then
+    cmd=$(make -n -B -s -f Makefile.pipeline BUILD="$BUILD" RUNS="$DIR/n$n" QUIET= FOURBAR_NODAL_ELEMENTS="$n" "$traj" |
+          grep 'flexstress-sim ' | sed "s|-o $traj|--set scene.formulation=spatial -o $DIR/spatial$n.h5|")
+    sline=$(eval "$cmd" 2>&1 | grep 'integrated to')
+    spatial=$(seconds "$sline") spatial_steps=$(steps "$sline") spatial_ratio=$(ratio "$spatial")
+  fi
+  printf '%-22s %10.3f %8d %8.2f %12s %8s %8s %12s %8s %8s\n' "nodal, $n elements" "$s" "$(steps "$line")" "$(ratio "$s")" \
+    "$dense" "$dense_steps" "$dense_ratio" "$spatial" "$spatial_steps" "$spatial_ratio"
 done
 "$PY" - "$DIR" $ELEMENTS <<'EOF'
 import csv, sys

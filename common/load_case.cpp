@@ -29,7 +29,16 @@ const char* const kRigidTermNames[12] = {"rdd_x-g_x", "rdd_y-g_y", "rdd_z-g_z", 
 
 std::string LoadCase::Label() const {
   static const char* axis = "xyz";
+  // Labels name cases of files being refused too: an index out of range is named, not read past.
+  const auto in = [](int i, int n) { return i >= 0 && i < n; };
   std::ostringstream out;
+  const bool valid = (kind != CaseKind::kRigid || in(j, 12)) && (kind != CaseKind::kDeformation || (in(j, 3) && in(k, 3))) &&
+                     ((kind != CaseKind::kNodalForce && kind != CaseKind::kNodalMoment) || in(component, 3));
+  if (!valid) {
+    out << "case of kind " << static_cast<int>(kind) << " with indices j = " << j << ", k = " << k << ", component = "
+        << component << " (out of range)";
+    return out.str();
+  }
   switch (kind) {
     case CaseKind::kRigid: out << "rigid " << kRigidTermNames[j]; break;
     case CaseKind::kDeformation: out << "deform mode " << mode + 1 << " (B)_" << axis[j] << axis[k]; break;

@@ -7,6 +7,7 @@
 #include "common/atomic_output.h"
 #include "common/error.h"
 #include "common/h5_file.h"
+#include "common/load_case.h"
 #include "common/modes_file.h"
 #include "common/trajectory_csv.h"
 #include "common/trajectory_file.h"
@@ -38,6 +39,23 @@ TrajectoryData SampleTrajectory() {
   b.attachments.push_back(a);
   t.bodies.push_back(b);
   return t;
+}
+
+// A case label is also made for files being refused: out-of-range indices are named, not read past
+// the name tables (issue 17: a case table with j = 40000).
+TEST(Files, CaseLabelsOfOutOfRangeIndicesNameThem) {
+  LoadCase c;
+  c.kind = CaseKind::kRigid;
+  c.j = 5;
+  EXPECT_EQ(c.Label(), "rigid wd_z");
+  c.j = 40000;
+  EXPECT_NE(c.Label().find("j = 40000"), std::string::npos) << c.Label();
+  EXPECT_NE(c.Label().find("out of range"), std::string::npos);
+  LoadCase f;
+  f.kind = CaseKind::kNodalForce;
+  f.node_id = 3;
+  f.component = 7;
+  EXPECT_NE(f.Label().find("component = 7 (out of range)"), std::string::npos) << f.Label();
 }
 
 TEST(Files, TrajectoryHdf5AndCsvRoundTripsAreExact) {
