@@ -51,6 +51,19 @@ std::vector<int> Body::NodeCoordinates(int) const {
   return all;
 }
 
+std::vector<std::pair<int, int>> Body::KinematicCouplings() const {
+  std::vector<std::pair<int, int>> pairs;
+  for (int i = 0; i < nq(); ++i) {
+    if (IdentityKinematics()) {
+      pairs.emplace_back(i, i);
+      pairs.emplace_back(i, nq() + i);
+      continue;
+    }
+    for (int j = 0; j < nq() + nv(); ++j) pairs.emplace_back(i, j);
+  }
+  return pairs;
+}
+
 Eigen::MatrixXd Body::ForceAccelerationJacobian(const BodyState&, const Eigen::Vector3d&) const { return {}; }
 
 std::vector<bool> Body::WholeResidualColumns(const std::vector<int>&, const std::vector<int>&) const {

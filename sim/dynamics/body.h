@@ -84,6 +84,9 @@ class Body {
   virtual std::vector<int> NodeCoordinates(int index) const;
   /// q' = w exactly (PositionRate the identity): the kinematic rows are diagonal.
   virtual bool IdentityKinematics() const { return false; }
+  /// Pairs (i, j) of the kinematic rows q' - T_q(q) w: row i (a q index) depends on q column j
+  /// for j < nq, on w column j - nq otherwise. Default: diagonal for identity kinematics, else all.
+  virtual std::vector<std::pair<int, int>> KinematicCouplings() const;
   /// Generalised forces in v space except constraints and applied loads: gravity, quadratic
   /// velocity terms, elastic and damping forces.
   virtual Eigen::VectorXd Forces(const BodyState& s, const Eigen::Vector3d& gravity) const = 0;

@@ -30,8 +30,7 @@ MultibodySystem::MultibodySystem(const MultibodyModel& model, Formulation f, Row
     : model_(model), f_(f), constraints_(model.joints, model.drivers, f), rows_(std::move(rows)) {
   for (const auto& b : model_.bodies) {
     bodies_.push_back(MakeBody(b, f));
-    // Planar nodal beams have their node-structured pattern (JacobianPattern); spatial ones are dense.
-    sparse_ = sparse_ || (b.kind == BodyKind::kNodalBeam && f == Formulation::kPlanar);
+    sparse_ = sparse_ || b.kind == BodyKind::kNodalBeam;
   }
   for (const auto& b : bodies_) {
     q_off_.push_back(nq_);
@@ -296,20 +295,13 @@ void MultibodySystem::JacobianPattern(double t, const Eigen::VectorXd& y, std::v
       if (j < nvb) add(vo + i, vo + j);
     }
     // Kinematic rows q' - T_q(q) w: against q and v (and mu, below).
-    for (long i = 0; i < nqb; ++i) {
-      if (body.IdentityKinematics()) {
-        add(qo + i, qo + i);
-        add(qo + i, vo + i);
-        continue;
-      }
-      for (long j = 0; j < nqb; ++j) add(qo + i, qo + j);
-      for (long j = 0; j < nvb; ++j) add(qo + i, vo + j);
-    }
+    for (const auto& [i, j] : body.KinematicCouplings()) add(qo + i, j < nqb ? qo + j : vo + (j - nqb));
   }
   // Which coordinates each constraint row reaches: the nonzero columns of C at y and at two states
   // moved off it (an entry may vanish at one configuration, e.g. at a zero angle), each widened to
   // its node's coordinates. The body's local index of a v column is also its q index for bodies
-  // with a node structure (nodal beams); for the others NodeCoordinates is the whole body.
+  // with a node structure (planar nodal beams; a spatial one lists its node's q and v indices
+  // together); for the others NodeCoordinates is the whole body.
   std::vector<std::vector<bool>> reach(static_cast<size_t>(nc), std::vector<bool>(static_cast<size_t>(nv_), false));
   for (int probe = 0; probe < 3; ++probe) {
     Eigen::VectorXd yy = y;

@@ -1,6 +1,7 @@
 // Spatial nodal-beam body: node rigid bodies, spatial co-rotational elements.
 #include "sim/dynamics/spatial_nodal_beam_body.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -183,6 +184,43 @@ Eigen::MatrixXd SpatialNodalBeamBody::ForceVelocityJacobian(const BodyState& s, 
     J.block<3, 3>(6 * i + 3, 6 * i + 3) += Skew(om) * Ji - Skew(Ji * om);
   }
   return J;
+}
+
+std::vector<int> SpatialNodalBeamBody::NodeCoordinates(int index) const {
+  const int node = index / 6;
+  std::vector<int> out;
+  for (int c = 0; c < 7; ++c) out.push_back(7 * node + c);
+  for (int c = 0; c < 6; ++c) out.push_back(6 * node + c);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::vector<std::pair<int, int>> SpatialNodalBeamBody::LocalCouplings() const {
+  std::vector<std::pair<int, int>> pairs;
+  auto node_block = [&](int a, int b) {
+    for (int i = 0; i < 6; ++i) {
+      for (int j : NodeCoordinates(6 * b)) pairs.emplace_back(6 * a + i, j);
+    }
+  };
+  for (int i = 0; i < n_; ++i) node_block(i, i);
+  for (const auto& e : beam().spatial_elements) {
+    node_block(e.node_a, e.node_b);
+    node_block(e.node_b, e.node_a);
+  }
+  return pairs;
+}
+
+std::vector<std::pair<int, int>> SpatialNodalBeamBody::KinematicCouplings() const {
+  std::vector<std::pair<int, int>> pairs;
+  for (int i = 0; i < n_; ++i) {
+    for (int r = 0; r < 3; ++r) pairs.emplace_back(7 * i + r, nq() + 6 * i + r);  // x' = velocity
+    for (int r = 3; r < 7; ++r) {
+      for (int c = 3; c < 7; ++c) pairs.emplace_back(7 * i + r, 7 * i + c);      // p' = p (x) omega / 2
+      for (int c = 3; c < 6; ++c) pairs.emplace_back(7 * i + r, nq() + 6 * i + c);
+    }
+  }
+  return pairs;
 }
 
 std::vector<bool> SpatialNodalBeamBody::WholeResidualColumns(const std::vector<int>& joint_nodes,

@@ -37,6 +37,13 @@ class SpatialNodalBeamBody final : public Body {
                            const Eigen::Vector3d& torque) const override;
   /// The elements' damping matrices and the gyroscopic terms, exact.
   Eigen::MatrixXd ForceVelocityJacobian(const BodyState& s, const Eigen::Vector3d& gravity) const override;
+  /// A node's coordinates with its own and its element neighbours'. Each pair's column is used
+  /// as a q and as a v index (body.h), so a node lists both its q (7) and its v (6) indices.
+  std::vector<std::pair<int, int>> LocalCouplings() const override;
+  /// Node `index / 6`'s q and v indices, together (a superset of each).
+  std::vector<int> NodeCoordinates(int index) const override;
+  /// Per node: positions against velocities; the quaternion rows also against the quaternion.
+  std::vector<std::pair<int, int>> KinematicCouplings() const override;
   /// Only the coordinates of attached nodes.
   std::vector<bool> WholeResidualColumns(const std::vector<int>& joint_nodes,
                                          const std::vector<int>& load_nodes) const override;

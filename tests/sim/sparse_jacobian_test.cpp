@@ -141,6 +141,18 @@ TEST(SparseJacobian, PatternHoldsEveryEntryAndGrowsLinearly) {
   FourBarSpec rigid;
   WriteText(dir.path("rigid.toml"), FourBarSceneToml(rigid));
   CheckPattern(*Assemble(dir.path("rigid.toml"), "spatial"), "rigid spatial four-bar", &nz, &pat);
+  // Spatial nodal beams (7 q and 6 v per node): the pattern holds, stays within a small factor of
+  // the real entries (node blocks list q and v indices together: measured 1.49 and 1.47 times)
+  // and grows linearly (25.5 and 28.4 entries per unknown at 4 and 16 elements).
+  double spatial_per_unknown[2] = {0, 0};
+  for (int e : {4, 16}) {
+    const auto a = Assemble(NodalFourBar(dir, e, false), "spatial");
+    CheckPattern(*a, "spatial nodal four-bar", &nz, &pat);
+    std::printf("spatial nodal four-bar, %2d elements: %d unknowns, %ld nonzeros, pattern %ld\n", e, a->sys->n(), nz, pat);
+    EXPECT_LT(static_cast<double>(pat), 1.7 * static_cast<double>(nz));
+    spatial_per_unknown[e == 4 ? 0 : 1] = static_cast<double>(pat) / a->sys->n();
+  }
+  EXPECT_LT(spatial_per_unknown[1], 1.2 * spatial_per_unknown[0]);
 }
 
 TEST(SparseJacobian, MassProductAndSparseSolveEqualTheDenseForms) {
