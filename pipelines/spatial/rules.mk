@@ -97,6 +97,15 @@ $(SPATIAL_DIR)/reference/trajectory.h5: $(SPATIAL_SCENE) $(SPATIAL_DIR)/referenc
 	$(SIM) --scene $< $(SPATIAL_SCENE_SET) --set joints.C2.node2=25 --set bodies.coupler.modes_used=$(SPATIAL_REF_COUPLER_MODES) \
 	  --set bodies.follower.modes_used=$(SPATIAL_REF_FOLLOWER_MODES) $(SPATIAL_MODES_ARGS) -o $@ $(QUIET)
 
+# The geometrically exact follower (docs/spatial.md §5): the same scene with the follower as a
+# spatial nodal beam of its body model's 12 elements (co-rotational, docs/nodal-beams.md §1.1) and
+# the coupler as in the main run.
+SPATIAL_NODAL_SET := --set bodies.follower.type=nodal_beam --set bodies.follower.model=follower.toml
+$(SPATIAL_DIR)/nodal/trajectory.h5: $(SPATIAL_SCENE) $(SPATIAL_DIR)/main/coupler_modes.h5 $(SIM)
+	@mkdir -p $(@D)
+	$(SIM) --scene $< $(SPATIAL_SCENE_SET) --set bodies.coupler.modes_used=$(SPATIAL_COUPLER_MODES) $(SPATIAL_NODAL_SET) \
+	  --modes coupler=$(SPATIAL_DIR)/main/coupler_modes.h5 -o $@ $(QUIET)
+
 # --- recovery. The main run: MAM and MDM at the points and the hot spots of the von Mises scan,
 # the von Mises field over the last crank cycle for ParaView (every 2nd step), and the histories
 # plot. The hot spots then become fixed points (hotspot_points.py) for QSR and the references.
@@ -131,6 +140,13 @@ $(SPATIAL_DIR)/stress_modes_ref.h5: $(SPATIAL_DIR)/modes_ref/trajectory.h5 $(cal
 	$(RECOVER) --trajectory $< $(foreach f,$(call SPATIAL_INFLUENCE,modes_ref),--influence $(f)) \
 	  --points $(SPATIAL_DIR)/points_all.toml --methods mam,mdm -o $@ $(QUIET)
 
+# The nodal follower's stresses at the follower's points and hot spots (method nodal).
+$(SPATIAL_DIR)/points_follower.toml: $(SPATIAL_DIR)/points_all.toml $(SPATIAL_SRC)/body_points.py
+	$(PY) $(SPATIAL_SRC)/body_points.py $< follower -o $@
+
+$(SPATIAL_DIR)/stress_nodal.h5: $(SPATIAL_DIR)/nodal/trajectory.h5 $(SPATIAL_DIR)/points_follower.toml $(RECOVER)
+	$(RECOVER) --trajectory $< --points $(SPATIAL_DIR)/points_follower.toml -o $@ $(QUIET)
+
 # The fine-mesh reference: the follower's midspan is element 12 of 24.
 SPATIAL_REF_POINTS_SET := --set points.follower_mid.element=12 --set points.follower_mid_z.element=12
 $(SPATIAL_DIR)/stress_reference.h5: $(SPATIAL_DIR)/reference/trajectory.h5 $(call SPATIAL_INFLUENCE,reference) $(SPATIAL_DIR)/points_reference.toml $(RECOVER)
@@ -140,9 +156,10 @@ $(SPATIAL_DIR)/stress_reference.h5: $(SPATIAL_DIR)/reference/trajectory.h5 $(cal
 # --- table and plots
 SPATIAL_TITLE = spatial four-bar (RSUR), 1200 rpm, solid coupler and beam follower, last crank cycle
 $(SPATIAL_DIR)/summary.txt: $(SPATIAL_DIR)/stress.h5 $(SPATIAL_DIR)/stress_qsr.h5 $(SPATIAL_DIR)/stress_modes_ref.h5 \
-                            $(SPATIAL_DIR)/field.xdmf $(SPATIAL_SRC)/summary.py
+                            $(SPATIAL_DIR)/stress_nodal.h5 $(SPATIAL_DIR)/field.xdmf $(SPATIAL_SRC)/summary.py
 	$(PY) $(SPATIAL_SRC)/summary.py --main $< --qsr $(SPATIAL_DIR)/stress_qsr.h5 --cycle-steps $(SPATIAL_OUTPUTS) \
-	  --reference "same meshes, $(SPATIAL_MODES_REF_COUPLER) + $(SPATIAL_MODES_REF_FOLLOWER) modes=$(SPATIAL_DIR)/stress_modes_ref.h5" > $@
+	  --reference "same meshes, $(SPATIAL_MODES_REF_COUPLER) + $(SPATIAL_MODES_REF_FOLLOWER) modes=$(SPATIAL_DIR)/stress_modes_ref.h5" \
+	  --reference "geometrically exact follower (spatial nodal beam, same 12 elements)=$(SPATIAL_DIR)/stress_nodal.h5" > $@
 
 $(SPATIAL_DIR)/spatial.png: $(SPATIAL_DIR)/stress.h5 $(SPATIAL_DIR)/stress_qsr.h5 $(SPATIAL_DIR)/stress_modes_ref.h5 $(SPATIAL_SRC)/summary.py
 	$(PY) $(SPATIAL_SRC)/summary.py --main $< --qsr $(SPATIAL_DIR)/stress_qsr.h5 --cycle-steps $(SPATIAL_OUTPUTS) \

@@ -2,7 +2,8 @@
 """The results table of the spatial four-bar: peak, trough and range of every point's stress over
 the last crank cycle by MAM, MDM and QSR, and, when reference stress files are given, each
 method's error against them: max |method - reference| over the last cycle, as a fraction of the
-reference's range there. A hot spot hot_<body>_<k> of the main stress file is matched with the
+reference's range there (the reference's MAM, or its nodal method for a nodal-beam reference, at
+the points it has). A hot spot hot_<body>_<k> of the main stress file is matched with the
 fixed point hs_<body>_<k> of the other files. Optionally plots the histories (--plot).
 
     summary.py --main stress.h5 --qsr stress_qsr.h5 [--reference NAME=stress_ref.h5 ...]
@@ -27,6 +28,11 @@ def load(path):
     return dict(names=names, quantities=quantities, data=data, t=t, residual=residual, bodies=bodies)
 
 
+def reference_method(run):
+    # A reference's own answer: its MAM, or the nodal beams' method of a nodal reference.
+    return "nodal" if "nodal" in run["data"] else "mam"
+
+
 def column(run, method, name, n):
     if name not in run["names"] or method not in run["data"]:
         return None
@@ -38,7 +44,7 @@ def main():
     ap.add_argument("--main", required=True, help="stress file with MAM and MDM (and the hot spots)")
     ap.add_argument("--qsr", required=True, help="stress file of the rigid-link trajectory")
     ap.add_argument("--reference", action="append", default=[], metavar="NAME=FILE",
-                    help="a reference stress file (its MAM is the reference)")
+                    help="a reference stress file (its MAM, or its nodal method, is the reference)")
     ap.add_argument("--cycle-steps", type=int, default=360, help="output steps per crank cycle")
     ap.add_argument("--plot")
     ap.add_argument("--plot-points", default="hs_coupler_1,coupler_mid_z,coupler_near_B,hs_follower_1")
@@ -67,7 +73,7 @@ def main():
         print("|" + "---|" * (2 + len(methods)))
         worst = {m: 0.0 for m, _, _ in methods}
         for name in main_run["names"]:
-            r = column(ref, "mam", name, n)
+            r = column(ref, reference_method(ref), name, n)
             if r is None:
                 continue
             cells = []
@@ -100,7 +106,7 @@ def plot(a, main_run, qsr, refs, n):
             x = column(run, m, name, n)
             ax.plot(angle, x / 1e6, style, lw=1.3, label=label)
         for ref_name, ref in refs[-1:]:
-            r = column(ref, "mam", name, n)
+            r = column(ref, reference_method(ref), name, n)
             if r is not None:
                 ax.plot(angle, r / 1e6, "k-", lw=0.6, alpha=0.7, label=ref_name)
         ax.set_ylabel("%s\n%s, MPa" % (name, q), fontsize=8)

@@ -7,6 +7,9 @@
 # - the methods against the same-mesh many-mode reference over the last cycle: MAM within 1e-2 of
 #   the range at every point (full size: 1.1e-3), MDM at least 10 times worse, QSR worse
 #   than MAM;
+# - against the geometrically exact follower (a spatial nodal beam of the same 12 elements): MAM
+#   within 5e-2 of the range (full size: 1.5e-2, the linear model's error at 1.7 % of the Euler
+#   load), MDM and QSR worse;
 # - the equilibrium residual (METHOD.md §4) of both bodies stays below 5e-3 at every step;
 # - the field output of the last cycle (XDMF + HDF5): one frame per output step, and the field at
 #   the first hot spot's node equals that point's history (single precision, 1e-6);
@@ -31,7 +34,7 @@ for what in points scene; do
   n_sim=$(grep -c 'flexstress-sim' <<< "$plan" || true)
   n_rec=$(grep -c 'flexstress-recover' <<< "$plan" || true)
   echo "after a $what edit make would run: fea $n_fea, sim $n_sim, recover $n_rec"
-  expect_sim=0; [ $what = scene ] && expect_sim=3
+  expect_sim=0; [ $what = scene ] && expect_sim=4
   if [ "$n_fea" -ne 0 ] || [ "$n_sim" -ne $expect_sim ] || [ "$n_rec" -lt 3 ]; then echo "FAIL: reruns after a $what edit"; exit 1; fi
 done
 /usr/bin/python3 - "$runs/spatial" <<'PY'
@@ -78,6 +81,12 @@ print("worst error against the reference: MAM %.2e, MDM %.2e, QSR %.2e" % (mam, 
 if not mam < 1e-2: bad("MAM error %.3g" % mam)
 if not mdm > 10 * mam: bad("MDM error %.3g not 10 times MAM's %.3g" % (mdm, mam))
 if not qsr > mam: bad("QSR error %.3g not above MAM's %.3g" % (qsr, mam))
+worst = re.findall(r"\| worst \| \| (\S+) \| (\S+) \| (\S+) \|", text)
+if len(worst) != 2: bad("expected 2 reference tables, found %d" % len(worst))
+mam, mdm, qsr = (float(x) for x in worst[1])
+print("worst error against the nodal follower: MAM %.2e, MDM %.2e, QSR %.2e" % (mam, mdm, qsr))
+if not mam < 5e-2: bad("MAM error against the nodal follower %.3g" % mam)
+if not (mdm > mam and qsr > mam): bad("MDM %.3g or QSR %.3g not above MAM's %.3g against the nodal follower" % (mdm, qsr, mam))
 # 3. equilibrium residual at every step
 with h5py.File(d + "/stress.h5", "r") as f:
     res = f["equilibrium/residual"][()]
