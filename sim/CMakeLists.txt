@@ -8,6 +8,7 @@ add_library(flexstress_sim
   dynamics/body.cpp dynamics/floating_body.cpp dynamics/joint_constraints.cpp dynamics/multibody_system.cpp
   dynamics/nodal_beam_body.cpp
   dynamics/spatial_nodal_beam_body.cpp
+  dynamics/nodal_beam_shared.cpp
   assembly/initial_assembly.cpp assembly/static_preload.cpp
   run/equilibrated_dense_solver.cpp run/equilibrated_klu_solver.cpp run/ida_integrator.cpp run/output_march.cpp run/sim_run.cpp run/simulation.cpp)
 add_library(flexstress::sim ALIAS flexstress_sim)

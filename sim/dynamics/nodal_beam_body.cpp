@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "common/format.h"
+#include "sim/dynamics/nodal_beam_shared.h"
 
 namespace flexstress::sim {
 
@@ -185,13 +186,7 @@ Eigen::MatrixXd NodalBeamBody::ForceVelocityJacobian(const BodyState& s, const E
 
 std::vector<bool> NodalBeamBody::WholeResidualColumns(const std::vector<int>& joint_nodes,
                                                       const std::vector<int>& load_nodes) const {
-  std::vector<bool> whole(static_cast<size_t>(nq()), false);
-  for (const auto* nodes : {&joint_nodes, &load_nodes}) {
-    for (int node : *nodes) {
-      for (int c = 0; c < 3; ++c) whole[static_cast<size_t>(3 * node + c)] = true;
-    }
-  }
-  return whole;
+  return AttachedNodeColumns(n_, 3, joint_nodes, load_nodes);
 }
 
 void NodalBeamBody::AddLocalPositionJacobian(const BodyState& s, const std::vector<bool>& whole,
@@ -299,10 +294,7 @@ std::string NodalBeamBody::Describe() const {
   return "body '" + name() + "': nodal beam, " + std::to_string(nb.elements.size()) +
          " co-rotational Euler-Bernoulli elements (" + std::to_string(n_) + " nodes), " +
          (nb.consistent_mass ? "consistent" : "lumped") + " mass " + FormatNumber(nb.node_mass_kg.sum()) + " kg, " +
-         (nb.beta_s > 0 ? "stiffness-proportional damping beta = " + FormatNumber(nb.beta_s) + " s (ratio " +
-                              FormatNumber(nb.damping_ratio) + " at " + FormatNumber(nb.omega1_rad_s / (2 * M_PI)) +
-                              " Hz, growing with frequency)"
-                        : std::string("undamped")) +
+         DampingDescription(nb) +
          ", from " + nb.model_path;
 }
 

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "common/format.h"
+#include "sim/dynamics/nodal_beam_shared.h"
 #include "common/skew.h"
 
 namespace flexstress::sim {
@@ -225,13 +226,7 @@ std::vector<std::pair<int, int>> SpatialNodalBeamBody::KinematicCouplings() cons
 
 std::vector<bool> SpatialNodalBeamBody::WholeResidualColumns(const std::vector<int>& joint_nodes,
                                                              const std::vector<int>& load_nodes) const {
-  std::vector<bool> whole(static_cast<size_t>(nq()), false);
-  for (const auto* nodes : {&joint_nodes, &load_nodes}) {
-    for (int node : *nodes) {
-      for (int c = 0; c < 7; ++c) whole[static_cast<size_t>(7 * node + c)] = true;
-    }
-  }
-  return whole;
+  return AttachedNodeColumns(n_, 7, joint_nodes, load_nodes);
 }
 
 void SpatialNodalBeamBody::AddLocalPositionJacobian(const BodyState& s, const std::vector<bool>& whole,
@@ -357,10 +352,7 @@ std::string SpatialNodalBeamBody::Describe() const {
   return "body '" + name() + "': spatial nodal beam, " + std::to_string(nb.spatial_elements.size()) +
          " co-rotational Euler-Bernoulli elements (" + std::to_string(n_) + " nodes, 6 dofs each), lumped mass " +
          FormatNumber(nb.node_mass_kg.sum()) + " kg, " +
-         (nb.beta_s > 0 ? "stiffness-proportional damping beta = " + FormatNumber(nb.beta_s) + " s (ratio " +
-                              FormatNumber(nb.damping_ratio) + " at " + FormatNumber(nb.omega1_rad_s / (2 * M_PI)) +
-                              " Hz, growing with frequency)"
-                        : std::string("undamped")) +
+         DampingDescription(nb) +
          ", from " + nb.model_path;
 }
 
