@@ -117,6 +117,11 @@ tool "$sim" --scene pipelines/fourbar/scene.toml --set time.t_end_cycles=0.02 \
   --set bodies.coupler.type=nodal_beam --set bodies.coupler.model="$work/coupler4.toml" \
   --set bodies.follower.type=nodal_beam --set bodies.follower.model="$work/follower4.toml" \
   --set joints.C.node1=5 --set joints.C.node2=5 -o "$work/fourbar_nodal_trajectory.h5" $q
+# The same in the spatial formulation: spatial nodal beams (layout "spatial", quaternion nodes).
+tool "$sim" --scene pipelines/fourbar/scene.toml --set time.t_end_cycles=0.01 --set scene.formulation=spatial \
+  --set bodies.coupler.type=nodal_beam --set bodies.coupler.model="$work/coupler4.toml" \
+  --set bodies.follower.type=nodal_beam --set bodies.follower.model="$work/follower4.toml" \
+  --set joints.C.node1=5 --set joints.C.node2=5 -o "$work/fourbar_spatial_nodal_trajectory.h5" $q
 tool "$recover" --trajectory "$work/beam_trajectory.h5" --influence "$work/beam_influence.h5" \
   --points pipelines/beam/points.toml -o "$work/beam_stress.h5" --csv "$work/beam_stress.csv" $q
 tool "$recover" --trajectory "$work/fourbar_trajectory.h5" --influence "$work/coupler_influence.h5" \

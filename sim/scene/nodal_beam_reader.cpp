@@ -74,6 +74,10 @@ double FirstFrequency(TomlTable& b, const fem::BodyModel& fm) {
 void ParseNodalBeam(TomlTable& b, const std::string& base_dir, SceneBody& body) {
   const std::string path = ResolvePath(base_dir, b.GetString("model"));
   const fem::BodyModel fm = fem::LoadBodyModel(path);
+  if (fm.solid()) {
+    b.Fail("model", path + " is a solid model; a nodal beam is made of frame elements (a planar_frame or spatial_frame "
+                           "model): model the body as a flexible (modal) body");
+  }
   NodalBeamModel nb = FromBodyModel(fm);
   if (!fm.planar() && nb.spatial_elements.empty()) b.Fail("model", nb.spatial_refusal);
   nb.model_path = path;

@@ -64,6 +64,8 @@ TEST(NodalBadInput, RefusalsNameTheItem) {
                     "model = \"soft.toml\"\nstatic_preload = true"),
        "", "static_preload is planar only"},
       {"--modes on a nodal beam", scene, "--modes link=x.h5", "is a nodal beam, which has no modes file"},
+      {"a solid model", ReplaceFirst(scene, "model = \"soft.toml\"", "model = \"block.toml\""), "",
+       "is a solid model; a nodal beam is made of frame elements"},
       {"damping without supports", ReplaceFirst(scene, "model = \"soft.toml\"", "model = \"free.toml\"\ndamping_ratio = 0.02"), "",
        "give damping_omega_rad_s"},
   };
@@ -71,6 +73,8 @@ TEST(NodalBadInput, RefusalsNameTheItem) {
   std::string free_model = LinkModelToml(SoftLink(8));
   free_model = free_model.substr(0, free_model.find("[[supports]]")) + free_model.substr(free_model.find("[modes]"));
   WriteText(dir.path("free.toml"), free_model);
+  std::string block = ReadText(SourcePath("tests/fuzz/seeds/body_model/block_hex20_msh.toml"));
+  WriteText(dir.path("block.toml"), ReplaceFirst(block, "\"block_hex20.msh\"", "\"" + SourcePath("tests/data/solid/block_hex20.msh") + "\""));
   for (const auto& c : cases) {
     WriteText(dir.path("s.toml"), c.scene);
     const CommandResult r = RunTool("flexstress-sim", "--scene " + dir.path("s.toml") + " -o " + dir.path("t.h5") + " -q " + c.args);
