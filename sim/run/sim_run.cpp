@@ -21,6 +21,23 @@ namespace {
 
 std::string Fmt(double v) { return FormatNumber(v); }
 
+// An undamped nodal beam rings at its element modes (up to about 1e6 rad/s) from the start for the
+// whole run: IDA follows them, at hundreds of times the cost of a damped run, and the stresses carry
+// that ringing (docs/nodal-beams.md §2). Printed with -q too: the user should hear it before the
+// run, not after.
+void WarnUndampedNodalBeams(const Scene& scene) {
+  for (const auto& b : scene.multibody.bodies) {
+    if (b.kind != BodyKind::kNodalBeam || b.nodal.beta_s > 0) continue;
+    std::fprintf(stderr,
+                 "flexstress-sim: warning: nodal beam '%s' is undamped: its element modes ring from the start for the "
+                 "whole run, which costs hundreds of times a damped run (the four-bar: 500 times a 2 %% run) and "
+                 "puts that ringing into the stresses (26 %% of the range at the four-bar's coupler midspan). A "
+                 "light damping_ratio removes both: 1e-3 costs 3 times the 2 %% run and moves the stresses by 3.6 %% "
+                 "of the range from 1e-5 (docs/nodal-beams.md §2)\n",
+                 b.name.c_str());
+  }
+}
+
 void DescribeScene(const Scene& scene, const Progress& progress) {
   const MultibodyModel& m = scene.multibody;
   progress.Line("scene '" + scene.file + "': " + FormulationName(scene.formulation) + " formulation (" +
@@ -153,6 +170,7 @@ SimSummary RunSim(const SimOptions& options) {
   if (options.rtol) scene.time.rtol = *options.rtol;
   if (options.atol) scene.time.atol = *options.atol;
   DescribeScene(scene, progress);
+  WarnUndampedNodalBeams(scene);
 
   MultibodyResult r = SimulateMultibody(scene.multibody, scene.formulation, scene.time, progress);
   int passes = 1;

@@ -84,7 +84,14 @@ TEST(NodalBadInput, RefusalsNameTheItem) {
   }
   // Stress points on nodal beams are recover's: a point on a missing element is refused there.
   WriteText(dir.path("s.toml"), scene);
-  ASSERT_EQ(RunTool("flexstress-sim", "--scene " + dir.path("s.toml") + " -o " + dir.path("t.h5") + " -q").exit_code, 0);
+  const CommandResult undamped = RunTool("flexstress-sim", "--scene " + dir.path("s.toml") + " -o " + dir.path("t.h5") + " -q");
+  ASSERT_EQ(undamped.exit_code, 0) << undamped.output;
+  // An undamped nodal beam is warned about before the run, with -q too; a damped one is not.
+  EXPECT_NE(undamped.output.find("warning: nodal beam 'link' is undamped"), std::string::npos) << undamped.output;
+  WriteText(dir.path("d.toml"), ReplaceFirst(scene, "model = \"soft.toml\"", "model = \"soft.toml\"\ndamping_ratio = 1e-3"));
+  const CommandResult damped = RunTool("flexstress-sim", "--scene " + dir.path("d.toml") + " -o " + dir.path("d.h5") + " -q");
+  ASSERT_EQ(damped.exit_code, 0) << damped.output;
+  EXPECT_EQ(damped.output.find("undamped"), std::string::npos) << damped.output;
   const CommandResult r = RunTool("flexstress-recover", "-q --trajectory " + dir.path("t.h5") + " --points " +
                                                             dir.path("pts.toml") + " -o " + dir.path("s.h5"));
   EXPECT_EQ(r.exit_code, 1) << "point on a missing element: " << r.output;
