@@ -14,7 +14,15 @@ namespace flexstress::sim {
 std::string StaticPreload(const MultibodySystem& sys, double t, Eigen::VectorXd& q) {
   const MultibodyModel& model = sys.model();
   const int nq = sys.nq(), nv = sys.nv(), nr = sys.n_active_rows();
-  std::vector<int> unknowns, rows;  // q indices of the preloaded beams; their dynamics rows
+  // The preloaded beams (index, q offset, v offset) and their dynamics rows. The unknowns are
+  // velocity-space increments (a spatial beam's node rotations are quaternions in q), applied
+  // by Body::Displace.
+  struct Beam {
+    int body, qo, vo;
+  };
+  std::vector<Beam> beams;
+  std::vector<int> rows;
+  int n_eq = 0;
   std::string names;
   int n_deformation = 0;
   for (size_t b = 0; b < sys.bodies().size(); ++b) {
@@ -22,12 +30,11 @@ std::string StaticPreload(const MultibodySystem& sys, double t, Eigen::VectorXd&
     n_deformation += body.n_deformation();
     if (!model.bodies[b].static_preload) continue;
     names += (names.empty() ? "'" : ", '") + body.name() + "'";
-    for (int i = 0; i < body.nq(); ++i) {
-      unknowns.push_back(sys.q_offset(static_cast<int>(b)) + i);
-      rows.push_back(nq + sys.v_offset(static_cast<int>(b)) + i);  // q = v space for nodal beams
-    }
+    beams.push_back({static_cast<int>(b), sys.q_offset(static_cast<int>(b)), sys.v_offset(static_cast<int>(b))});
+    for (int i = 0; i < body.nv(); ++i) rows.push_back(nq + sys.v_offset(static_cast<int>(b)) + i);
+    n_eq += body.nv();
   }
-  if (unknowns.empty()) return "";
+  if (beams.empty()) return "";
   // A mechanism free to move has no static equilibrium near its pose: refuse rather than swing it.
   Eigen::VectorXd y = Eigen::VectorXd::Zero(sys.n()), yp = Eigen::VectorXd::Zero(sys.n());
   y.head(nq) = q;
@@ -41,8 +48,19 @@ std::string StaticPreload(const MultibodySystem& sys, double t, Eigen::VectorXd&
                      "rather than preload it; drive or fix the mechanism, or start undeformed");
   }
   for (int k = 0; k < nr; ++k) rows.push_back(nq + nv + nr + k);  // position constraints
-  const int nu = static_cast<int>(unknowns.size()) + nr;           // coordinates and multipliers
-  auto unknown = [&](int j) -> double& { return j < static_cast<int>(unknowns.size()) ? y[unknowns[static_cast<size_t>(j)]] : y[nq + nv + (j - static_cast<int>(unknowns.size()))]; };
+  const int nu = n_eq + nr;  // coordinate increments and multipliers
+  // Moves y by dx (nu): each beam's increment by its Displace, the multipliers by addition.
+  auto move = [&](const Eigen::VectorXd& dx) {
+    int at = 0;
+    for (const Beam& bm : beams) {
+      const Body& body = *sys.bodies()[static_cast<size_t>(bm.body)];
+      Eigen::VectorXd qb = y.segment(bm.qo, body.nq());
+      body.Displace(qb, dx.segment(at, body.nv()));
+      y.segment(bm.qo, body.nq()) = qb;
+      at += body.nv();
+    }
+    y.segment(nq + nv, nr) += dx.tail(nr);
+  };
   Eigen::VectorXd r(sys.n());
   auto equations = [&]() {
     sys.Residual(t, y, yp, r);
@@ -55,10 +73,12 @@ std::string StaticPreload(const MultibodySystem& sys, double t, Eigen::VectorXd&
     if (!model.bodies[b].static_preload) continue;
     weight += model.bodies[b].nodal.node_mass_kg.sum() * std::max(model.gravity_m_s2.norm(), 1.0);
   }
-  for (int j : unknowns) size = std::max(size, std::abs(q[j]));
+  for (const Beam& bm : beams) {
+    const Body& body = *sys.bodies()[static_cast<size_t>(bm.body)];
+    size = std::max(size, q.segment(bm.qo, body.nq()).cwiseAbs().maxCoeff());
+  }
   const Eigen::VectorXd q0 = q;
   Eigen::VectorXd f = equations();
-  const int n_eq = static_cast<int>(unknowns.size());
   const double force_scale = std::max(weight, f.head(n_eq).cwiseAbs().maxCoeff());
   // The elastic forces carry round-off of about 1e-16 of the axial stiffness times the element
   // length (2e-8 N on the test's steel cantilever, 6e-9 of its weight): 1e-7 of the force scale
@@ -72,16 +92,17 @@ std::string StaticPreload(const MultibodySystem& sys, double t, Eigen::VectorXd&
   for (; it < 40 && !converged(f); ++it) {
     // Forward differences of the equations (exact in the multipliers, which enter linearly).
     Eigen::MatrixXd J(static_cast<long>(rows.size()), nu);
+    const Eigen::VectorXd y0 = y;
     for (int j = 0; j < nu; ++j) {
-      double& x = unknown(j);
-      const double x0 = x, h = 1e-7 * std::max(std::abs(x0), j < n_eq ? size : std::max(force_scale, 1.0));
-      x = x0 + h;
-      J.col(j) = (equations() - f) / (x - x0);
-      x = x0;
+      // Coordinates: a step of 1e-7 of the mechanism's size (every coordinate is at most that).
+      const double h = j < n_eq ? 1e-7 * size : 1e-7 * std::max(std::abs(y0[nq + nv + (j - n_eq)]), std::max(force_scale, 1.0));
+      move(h * Eigen::VectorXd::Unit(nu, j));
+      J.col(j) = (equations() - f) / h;
+      y = y0;
     }
     // Minimum-norm step: redundant rows (a planar loop in spatial joints) make J rank-deficient.
     const Eigen::VectorXd dx = J.completeOrthogonalDecomposition().solve(-f);
-    for (int j = 0; j < nu; ++j) unknown(j) += dx[j];
+    move(dx);
     last_step = dx.head(n_eq).cwiseAbs().maxCoeff();
     f = equations();
   }
@@ -92,7 +113,10 @@ std::string StaticPreload(const MultibodySystem& sys, double t, Eigen::VectorXd&
   }
   q = y.head(nq);
   double moved = 0;
-  for (int j : unknowns) moved = std::max(moved, std::abs(q[j] - q0[j]));
+  for (const Beam& bm : beams) {
+    const Body& body = *sys.bodies()[static_cast<size_t>(bm.body)];
+    moved = std::max(moved, (q - q0).segment(bm.qo, body.nq()).cwiseAbs().maxCoeff());
+  }
   return "static preload of " + names + ": " + std::to_string(it) + " Newton steps, largest node coordinate change " +
          FormatNumber(moved, "%.3g") + " (m or rad)";
 }

@@ -51,6 +51,8 @@ std::vector<int> Body::NodeCoordinates(int) const {
   return all;
 }
 
+void Body::Displace(Eigen::Ref<Eigen::VectorXd> q, const Eigen::VectorXd& dv) const { q += dv; }
+
 std::vector<std::pair<int, int>> Body::KinematicCouplings() const {
   std::vector<std::pair<int, int>> pairs;
   for (int i = 0; i < nq(); ++i) {

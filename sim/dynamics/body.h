@@ -109,6 +109,9 @@ class Body {
   /// Velocity coordinates IDA's error test sees (others are fast slaved variables). Default: all.
   virtual std::vector<bool> ErrorTestMask() const;
 
+  /// Moves q by a velocity-space increment dv (nv): the first-order motion q + T_q dv, exact on
+  /// rotations (the static preload's Newton steps). Default: q += dv (q and v the same space).
+  virtual void Displace(Eigen::Ref<Eigen::VectorXd> q, const Eigen::VectorXd& dv) const;
   /// Velocity-space directions (nv x k) the initial assembly may move the body along: its rigid
   /// motions (modal coordinates and nodal-beam deformations stay 0).
   virtual Eigen::MatrixXd AssemblyDirections(const Eigen::VectorXd& q) const = 0;

@@ -57,11 +57,12 @@ class FloatingBody final : public Body {
   Eigen::Matrix3d OutputFrame(const BodyState& s) const override { return s.A; }
   std::string Describe() const override;
 
+  /// Moves q by a small velocity-space displacement dx (rotation increment in the body frame).
+  void Displace(Eigen::Ref<Eigen::VectorXd> q, const Eigen::VectorXd& dx) const override;
+
  private:
   Eigen::MatrixXd Phi(int node) const { return model().phi.middleRows(3 * node, 3).leftCols(m_); }
   Eigen::MatrixXd Psi(int node) const { return model().psi.middleRows(3 * node, 3).leftCols(m_); }
-  /// Moves q by a small velocity-space displacement dx (rotation increment in the body frame).
-  void Displace(Eigen::Ref<Eigen::VectorXd> q, const Eigen::VectorXd& dx) const;
   /// Position u of a node in the body frame and its shape du/da (3 x m); with `bias`, the part of
   /// u'' that is quadratic in ad. The second-order terms of a stiffened body's load node included.
   void NodeShape(const BodyState& s, int node, Eigen::Vector3d& u, Eigen::MatrixXd& shape, Eigen::Vector3d* bias) const;

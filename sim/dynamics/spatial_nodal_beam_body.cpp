@@ -279,6 +279,15 @@ Eigen::MatrixXd SpatialNodalBeamBody::AssemblyDirections(const Eigen::VectorXd& 
   return G;
 }
 
+void SpatialNodalBeamBody::Displace(Eigen::Ref<Eigen::VectorXd> q, const Eigen::VectorXd& dv) const {
+  for (int i = 0; i < n_; ++i) {
+    q.segment<3>(7 * i) += dv.segment<3>(6 * i);
+    const Eigen::Vector3d th = dv.segment<3>(6 * i + 3);
+    const double angle = th.norm();
+    if (angle > 0) SetQuaternion(q, i, (Quaternion(q, i) * Eigen::Quaterniond(Eigen::AngleAxisd(angle, th / angle))).normalized());
+  }
+}
+
 void SpatialNodalBeamBody::AssemblyStep(Eigen::Ref<Eigen::VectorXd> q, const Eigen::VectorXd& step) const {
   const Eigen::Vector3d p0 = q.head<3>(), th = step.segment<3>(3);
   const double angle = th.norm();

@@ -53,6 +53,8 @@ class SpatialNodalBeamBody final : public Body {
   /// Node angular velocities are fast slaved variables (as in the planar body): out of the test.
   std::vector<bool> ErrorTestMask() const override;
 
+  /// Per node: the position by the translation, the quaternion by the turn (node frame).
+  void Displace(Eigen::Ref<Eigen::VectorXd> q, const Eigen::VectorXd& dv) const override;
   /// Translations and turns about the first node.
   Eigen::MatrixXd AssemblyDirections(const Eigen::VectorXd& q) const override;
   void AssemblyStep(Eigen::Ref<Eigen::VectorXd> q, const Eigen::VectorXd& step) const override;

@@ -56,10 +56,6 @@ Formulation ChooseFormulation(const MultibodyModel& m, const std::string& reques
         throw InputError(m.file + ": nodal beam '" + b.name + "': mass = \"consistent\" is planar only; a spatial nodal "
                          "beam has lumped node masses and rotary inertias" + why_spatial);
       }
-      if (b.static_preload) {
-        throw InputError(m.file + ": nodal beam '" + b.name + "': static_preload is planar only in this version" +
-                         why_spatial);
-      }
     }
   }
   return f;

@@ -59,10 +59,7 @@ TEST(NodalBadInput, RefusalsNameTheItem) {
        ReplaceFirst(ReplaceFirst(scene, "[time]", "gravity_m_s2 = [0, 0, -9.81]\n[time]"), "model = \"soft.toml\"",
                     "model = \"soft.toml\"\nmass = \"consistent\""),
        "", "nodal beam 'link': mass = \"consistent\" is planar only"},
-      {"static preload in a spatial scene",
-       ReplaceFirst(ReplaceFirst(scene, "[time]", "gravity_m_s2 = [0, 0, -9.81]\n[time]"), "model = \"soft.toml\"",
-                    "model = \"soft.toml\"\nstatic_preload = true"),
-       "", "static_preload is planar only"},
+
       {"--modes on a nodal beam", scene, "--modes link=x.h5", "is a nodal beam, which has no modes file"},
       {"a solid model", ReplaceFirst(scene, "model = \"soft.toml\"", "model = \"block.toml\""), "",
        "is a solid model; a nodal beam is made of frame elements"},
