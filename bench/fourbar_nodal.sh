@@ -35,27 +35,24 @@ ratio() { awk -v a="$1" -v b="$base" 'BEGIN { printf "%.2f", a / b }'; }
 # The nodal runs are the pipeline's own rules (Makefile.pipeline: the link models and the scene
 # by --set), each in a directory of its own; QUIET= lets the sim's timing line through. The dense
 # run is the same sim command (make -n -B prints it) with linear_solver = "dense".
+# variant N MAX NAME SETTINGS: "seconds steps ratio" of the N-element sim command with SETTINGS
+# added (up to MAX elements; three empty fields beyond).
+variant() {
+  local n=$1 max=$2 name=$3 settings=$4 traj="$DIR/n$1/fourbar/nodal$1/trajectory.h5" cmd vline
+  if [ "$n" -gt "$max" ]; then echo '"" "" ""'; return; fi
+  cmd=$(make -n -B -s -f Makefile.pipeline BUILD="$BUILD" RUNS="$DIR/n$n" QUIET= FOURBAR_NODAL_ELEMENTS="$n" "$traj" |
+        grep 'flexstress-sim ' | sed "s|-o $traj|$settings -o $DIR/$name$n.h5|")
+  vline=$(eval "$cmd" 2>&1 | grep 'integrated to')
+  echo "$(seconds "$vline") $(steps "$vline") $(ratio "$(seconds "$vline")")"
+}
 for n in $ELEMENTS; do
-  traj="$DIR/n$n/fourbar/nodal$n/trajectory.h5"
   line=$(make -s -f Makefile.pipeline BUILD="$BUILD" RUNS="$DIR/n$n" QUIET= FOURBAR_NODAL_ELEMENTS="$n" \
          "$DIR/n$n/fourbar/stress_nodal.h5" 2>&1 | grep 'integrated to')
   s=$(seconds "$line")
-  dense="" dense_steps="" dense_ratio=""
-  if [ "$n" -le "$DENSE_MAX" ]; then
-    cmd=$(make -n -B -s -f Makefile.pipeline BUILD="$BUILD" RUNS="$DIR/n$n" QUIET= FOURBAR_NODAL_ELEMENTS="$n" "$traj" |
-          grep 'flexstress-sim ' | sed "s|-o $traj|--set time.linear_solver=dense -o $DIR/dense$n.h5|")
-    dline=$(eval "$cmd" 2>&1 | grep 'integrated to')
-    dense=$(seconds "$dline") dense_steps=$(steps "$dline") dense_ratio=$(ratio "$dense")
-  fi
-  spatial="" spatial_steps="" spatial_ratio=""
-  if [ "$n" -le "$SPATIAL_MAX" ]; then
-    cmd=$(make -n -B -s -f Makefile.pipeline BUILD="$BUILD" RUNS="$DIR/n$n" QUIET= FOURBAR_NODAL_ELEMENTS="$n" "$traj" |
-          grep 'flexstress-sim ' | sed "s|-o $traj|--set scene.formulation=spatial -o $DIR/spatial$n.h5|")
-    sline=$(eval "$cmd" 2>&1 | grep 'integrated to')
-    spatial=$(seconds "$sline") spatial_steps=$(steps "$sline") spatial_ratio=$(ratio "$spatial")
-  fi
+  eval "dense=($(variant "$n" "$DENSE_MAX" dense "--set time.linear_solver=dense"))"
+  eval "spatial=($(variant "$n" "$SPATIAL_MAX" spatial "--set scene.formulation=spatial"))"
   printf '%-22s %10.3f %8d %8.2f %12s %8s %8s %12s %8s %8s\n' "nodal, $n elements" "$s" "$(steps "$line")" "$(ratio "$s")" \
-    "$dense" "$dense_steps" "$dense_ratio" "$spatial" "$spatial_steps" "$spatial_ratio"
+    "${dense[@]}" "${spatial[@]}"
 done
 "$PY" - "$DIR" $ELEMENTS <<'EOF'
 import csv, sys
