@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include <Eigen/Dense>
+
 #include "common/atomic_output.h"
 #include "common/error.h"
 #include "common/format.h"
@@ -22,6 +24,44 @@ const BodyTrajectory& TrajectoryData::Body(const std::string& name, const std::s
   }
   throw InputError(file + ": no body '" + name + "' in the trajectory (bodies: " + names + ")");
 }
+
+namespace {
+
+// A spatial nodal beam's rotations: unit node quaternions at every step (sim writes them
+// normalised; a zero or damaged one would silently become some rotation) and element axes that
+// are rotations, and a positive torsional stiffness.
+void ValidateSpatialNodalBeam(const NodalBeamStates& nb, const Eigen::VectorXd& time_s, const std::string& where) {
+  for (long k = 0; k < nb.q.rows(); ++k) {
+    for (int i = 0; i < nb.n_nodes(); ++i) {
+      const double norm = nb.q.row(k).segment<4>(7 * i + 3).norm();
+      if (std::abs(norm - 1.0) > 1e-6) {
+        throw InputError(where + "node_q: the quaternion of node " + std::to_string(nb.node_ids[static_cast<size_t>(i)]) +
+                         " at step " + std::to_string(k) + " (t = " + FormatNumber(time_s[k], "%.9g") + " s) has length " +
+                         FormatNumber(norm, "%.9g") + ", expected a unit quaternion");
+      }
+    }
+  }
+  for (long e = 0; e < nb.element_axes.rows(); ++e) {
+    const std::string id = std::to_string(nb.elements.ids[static_cast<size_t>(e)]);
+    for (int end = 0; end < 2; ++end) {
+      Eigen::Matrix3d A;
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) A(r, c) = nb.element_axes(e, 9 * end + 3 * r + c);
+      }
+      if (!A.allFinite() || (A.transpose() * A - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 ||
+          A.determinant() < 0) {
+        throw InputError(where + "element_axes of element " + id + " (" + (end == 0 ? "node a" : "node b") +
+                         "): not a rotation (orthonormal, right-handed)");
+      }
+    }
+    if (!(nb.element_GJ_Nm2[e] > 0) || !std::isfinite(nb.element_GJ_Nm2[e])) {
+      throw InputError(where + "element_GJ_Nm2 of element " + id + " must be > 0 and finite, got " +
+                       FormatNumber(nb.element_GJ_Nm2[e], "%g"));
+    }
+  }
+}
+
+}  // namespace
 
 void ValidateTrajectory(const TrajectoryData& t, const std::string& file) {
   const long n = t.time_s.size();
@@ -63,8 +103,11 @@ void ValidateTrajectory(const TrajectoryData& t, const std::string& file) {
       if (nb.elements.length_m.size() != n_el || nb.element_node_a.size() != static_cast<size_t>(n_el) ||
           nb.element_node_b.size() != static_cast<size_t>(n_el) || frames.rows() != n_el ||
           frames.cols() != (nb.spatial ? 18 : 2) || (nb.spatial && nb.element_GJ_Nm2.size() != n_el)) {
-        throw InputError(file + ": " + p + "element tables need " + std::to_string(n_el) + " rows each");
+        throw InputError(file + ": " + p + "element tables need " + std::to_string(n_el) + " rows each" +
+                         (nb.spatial ? " (element_axes 18 columns, element_GJ_Nm2 one value per element)"
+                                     : " (element_angles_rad 2 columns)"));
       }
+      if (nb.spatial) ValidateSpatialNodalBeam(nb, t.time_s, file + ": " + p);
       for (long e = 0; e < n_el; ++e) {
         for (std::int64_t id : {nb.element_node_a[static_cast<size_t>(e)], nb.element_node_b[static_cast<size_t>(e)]}) {
           if (IndexOfId(nb.node_ids, id) < 0) {

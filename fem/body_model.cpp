@@ -35,6 +35,7 @@ Section ParseSection(TomlTable& t) {
   } else {
     s.A_m2 = t.GetPositive("A_m2");
     s.Iz_m4 = t.GetPositive("Iz_m4");
+    s.out_of_plane_assumed = !t.Has("Iy_m4") || !t.Has("J_m4");
     s.Iy_m4 = t.GetPositive("Iy_m4", s.Iz_m4);
     s.J_m4 = t.GetPositive("J_m4", s.Iy_m4 + s.Iz_m4);
     if (t.Has("h_m")) {

@@ -35,6 +35,9 @@ struct Section {
   double J_m4 = 0;    ///< torsion constant
   double y_extreme_m = 0;  ///< distance of the extreme fibre from the centroid along local y
   double z_extreme_m = 0;  ///< ... along local z
+  /// A general section without Iy_m4 or J_m4: Iy = Iz and J = Iy + Iz were assumed (harmless for
+  /// planar models; a spatial nodal beam of such a model warns).
+  bool out_of_plane_assumed = false;
 };
 
 /// Element types of the library (fem/element_kind.h gives their matrices).

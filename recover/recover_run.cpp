@@ -472,7 +472,8 @@ RecoverSummary RunRecover(const RecoverOptions& options) {
       keep_offsets();
       store(Method::kNodal, (G * R).transpose());
       const AxialIndicator ax =
-          AxialForceIndicator(body.nodal.elements, true, (AxialForceRows(body.nodal.elements) * R).transpose(), traj.time_s);
+          AxialForceIndicator(body.nodal.elements, !body.nodal.spatial, (AxialForceRows(body.nodal.elements) * R).transpose(),
+                              traj.time_s);
       summary.axial.emplace_back(body_name, ax);
       progress.Line("body '" + body_name + "': " + std::to_string(idx.size()) + " points, nodal beam of " +
                     std::to_string(body.nodal.elements.size()) + " elements (node states of " + options.trajectory_path + ")");

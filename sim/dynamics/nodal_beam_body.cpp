@@ -79,9 +79,7 @@ double NodalBeamBody::ConsistentWeight(size_t k, int c) const {
 Eigen::MatrixXd NodalBeamBody::MassMatrix(const BodyState& s) const {
   std::vector<Eigen::Triplet<double>> t;
   AddMassTriplets(s, 0, t);
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nv(), nv());
-  for (const auto& e : t) M(e.row(), e.col()) += e.value();
-  return M;
+  return DenseFromTriplets(nv(), t);
 }
 
 void NodalBeamBody::AddMassTriplets(const BodyState&, int offset, std::vector<Eigen::Triplet<double>>& out) const {

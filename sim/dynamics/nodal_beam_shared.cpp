@@ -18,6 +18,12 @@ std::vector<bool> AttachedNodeColumns(int n_nodes, int per_node, const std::vect
   return whole;
 }
 
+Eigen::MatrixXd DenseFromTriplets(int n, const std::vector<Eigen::Triplet<double>>& triplets) {
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
+  for (const auto& e : triplets) M(e.row(), e.col()) += e.value();
+  return M;
+}
+
 std::string DampingDescription(const NodalBeamModel& nb) {
   if (!(nb.beta_s > 0)) return "undamped";
   return "stiffness-proportional damping beta = " + FormatNumber(nb.beta_s) + " s (ratio " +

@@ -101,13 +101,23 @@ PointKinematics SpatialNodalBeamBody::Vector(const BodyState& s, int node, const
 
 Eigen::Matrix3d SpatialNodalBeamBody::LoadFrame(const BodyState& s, int node) const { return NodeRotation(s.q, node); }
 
-Eigen::MatrixXd SpatialNodalBeamBody::MassMatrix(const BodyState&) const {
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nv(), nv());
+Eigen::MatrixXd SpatialNodalBeamBody::MassMatrix(const BodyState& s) const {
+  std::vector<Eigen::Triplet<double>> t;
+  AddMassTriplets(s, 0, t);
+  return DenseFromTriplets(nv(), t);
+}
+
+void SpatialNodalBeamBody::AddMassTriplets(const BodyState&, int offset, std::vector<Eigen::Triplet<double>>& out) const {
   for (int i = 0; i < n_; ++i) {
-    M.block<3, 3>(6 * i, 6 * i).diagonal().setConstant(beam().node_mass_kg[i]);
-    M.block<3, 3>(6 * i + 3, 6 * i + 3) = beam().node_inertia_kg_m2[static_cast<size_t>(i)];
+    const int o = offset + 6 * i;
+    for (int c = 0; c < 3; ++c) out.emplace_back(o + c, o + c, beam().node_mass_kg[i]);
+    const Eigen::Matrix3d& J = beam().node_inertia_kg_m2[static_cast<size_t>(i)];
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) {
+        if (J(r, c) != 0) out.emplace_back(o + 3 + r, o + 3 + c, J(r, c));
+      }
+    }
   }
-  return M;
 }
 
 Eigen::VectorXd SpatialNodalBeamBody::MassTimes(const BodyState&, const Eigen::VectorXd& a) const {

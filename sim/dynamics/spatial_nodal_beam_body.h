@@ -30,6 +30,8 @@ class SpatialNodalBeamBody final : public Body {
 
   Eigen::MatrixXd MassMatrix(const BodyState& s) const override;
   Eigen::VectorXd MassTimes(const BodyState& s, const Eigen::VectorXd& a) const override;
+  /// Per node: the mass on the translations, the 3 x 3 rotary inertia.
+  void AddMassTriplets(const BodyState& s, int offset, std::vector<Eigen::Triplet<double>>& out) const override;
   /// Gravity on the node masses, the nodes' gyroscopic moments, less the elements' elastic and
   /// damping forces.
   Eigen::VectorXd Forces(const BodyState& s, const Eigen::Vector3d& gravity) const override;

@@ -27,6 +27,9 @@ struct NodalBeamModel {
   /// sections and materials give Iy, Iz, J and G; otherwise `spatial_refusal` says what is missing.
   std::vector<fem::SpatialCorotationalElement> spatial_elements;
   std::string spatial_refusal;
+  /// Non-empty when the spatial elements rest on assumed section properties (a general section
+  /// without Iy_m4 or J_m4): what was assumed, for the warning of a spatial run.
+  std::string spatial_assumption;
   /// (n) rotary inertia of each node in its own frame (kg m^2): half of each element's rho diag(Iy +
   /// Iz, Iy, Iz) L in its axes. The spatial body's; the planar one uses node_rotary_kg_m2.
   std::vector<Eigen::Matrix3d> node_inertia_kg_m2;

@@ -21,13 +21,19 @@ namespace {
 
 std::string Fmt(double v) { return FormatNumber(v); }
 
-// An undamped nodal beam rings at its element modes (up to about 1e6 rad/s) from the start for the
+// Warnings about nodal beams, before the run. An undamped nodal beam rings at its element modes (up to about 1e6 rad/s) from the start for the
 // whole run: IDA follows them, at hundreds of times the cost of a damped run, and the stresses carry
 // that ringing (docs/nodal-beams.md §2). Printed with -q too: the user should hear it before the
 // run, not after.
-void WarnUndampedNodalBeams(const Scene& scene) {
+void WarnNodalBeams(const Scene& scene) {
   for (const auto& b : scene.multibody.bodies) {
-    if (b.kind != BodyKind::kNodalBeam || b.nodal.beta_s > 0) continue;
+    if (b.kind != BodyKind::kNodalBeam) continue;
+    // A planar model pulled into a spatial scene: its out-of-plane bending and torsion rest on
+    // assumed section properties.
+    if (scene.formulation == Formulation::kSpatial && !b.nodal.spatial_assumption.empty()) {
+      std::fprintf(stderr, "flexstress-sim: warning: nodal beam '%s': %s\n", b.name.c_str(), b.nodal.spatial_assumption.c_str());
+    }
+    if (b.nodal.beta_s > 0) continue;
     std::fprintf(stderr,
                  "flexstress-sim: warning: nodal beam '%s' is undamped: its element modes ring from the start for the "
                  "whole run, which costs hundreds of times a damped run (the four-bar: 500 times a 2 %% run) and "
@@ -170,7 +176,7 @@ SimSummary RunSim(const SimOptions& options) {
   if (options.rtol) scene.time.rtol = *options.rtol;
   if (options.atol) scene.time.atol = *options.atol;
   DescribeScene(scene, progress);
-  WarnUndampedNodalBeams(scene);
+  WarnNodalBeams(scene);
 
   MultibodyResult r = SimulateMultibody(scene.multibody, scene.formulation, scene.time, progress);
   int passes = 1;

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "common/format.h"
 #include "fem/assembly.h"
 #include "fem/body_model.h"
 #include "fem/modal_analysis.h"
@@ -24,6 +25,13 @@ NodalBeamModel FromBodyModel(const fem::BodyModel& fm) {
     nb.spatial_refusal = e.what();
   }
   nb.node_inertia_kg_m2.assign(static_cast<size_t>(fm.n_nodes()), Eigen::Matrix3d::Zero());
+  for (const auto& sec : fm.sections) {
+    if (sec.out_of_plane_assumed) {
+      nb.spatial_assumption = fm.file + ": the section gives no Iy_m4 or J_m4, so the spatial beam assumes Iy = Iz (" +
+                              FormatNumber(sec.Iy_m4) + " m^4) and J = Iy + Iz (" + FormatNumber(sec.J_m4) +
+                              " m^4, a round section's); give them, or shape = \"rectangle\"";
+    }
+  }
   const int n_el = fm.mesh.n_elements();
   nb.element_mass_kg.resize(n_el);
   nb.element_rotary_kg_m2.resize(n_el);

@@ -1,6 +1,9 @@
 // File contract: round trips through HDF5 and CSV are exact, readers reject wrong schema
 // versions and shapes naming file and dataset, and outputs appear only when complete.
 #include <cstdio>
+#include <functional>
+
+#include <Eigen/Geometry>
 
 #include <gtest/gtest.h>
 
@@ -39,6 +42,83 @@ TrajectoryData SampleTrajectory() {
   b.attachments.push_back(a);
   t.bodies.push_back(b);
   return t;
+}
+
+// A spatial nodal beam of two elements: unit quaternions, element axes that are rotations.
+TrajectoryData SpatialNodalTrajectory() {
+  TrajectoryData t;
+  t.motion = "spatial";
+  const long n = 3;
+  t.time_s = Eigen::VectorXd::LinSpaced(n, 0.0, 0.2);
+  BodyTrajectory b;
+  b.name = "beam";
+  NodalBeamStates& nb = b.nodal;
+  nb.spatial = true;
+  nb.model_hash = "abc";
+  nb.node_ids = {1, 2, 3};
+  nb.q = Eigen::MatrixXd::Zero(n, 21);
+  for (long k = 0; k < n; ++k) {
+    for (int i = 0; i < 3; ++i) {
+      nb.q(k, 7 * i) = 0.5 * i;
+      const Eigen::Vector4d p = Eigen::Vector4d(1.0, 0.1 * k, -0.2 * i, 0.3).normalized();
+      nb.q.row(k).segment<4>(7 * i + 3) = p.transpose();
+    }
+  }
+  nb.v = Eigen::MatrixXd::Random(n, 18);
+  nb.elements.ids = {10, 11};
+  nb.elements.section = Eigen::MatrixXd::Constant(2, kNumSectionColumns, 1e-6);
+  nb.elements.section.col(kE).setConstant(2e11);
+  nb.elements.length_m = Eigen::Vector2d(0.5, 0.5);
+  nb.element_node_a = {1, 2};
+  nb.element_node_b = {2, 3};
+  nb.element_axes = Eigen::MatrixXd::Zero(2, 18);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  for (int e = 0; e < 2; ++e) {
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) nb.element_axes(e, 3 * r + c) = nb.element_axes(e, 9 + 3 * r + c) = R(r, c);
+    }
+  }
+  nb.element_GJ_Nm2 = Eigen::Vector2d(300, 300);
+  t.bodies.push_back(b);
+  return t;
+}
+
+// The spatial layout of nodal beams round-trips exactly, and damaged rotations or stiffness are
+// refused, naming the node or element (on write here; ReadTrajectoryFile validates the same way).
+TEST(Files, SpatialNodalBeamRoundTripsAndDamageIsRefused) {
+  TempDir dir;
+  const TrajectoryData t = SpatialNodalTrajectory();
+  WriteTrajectoryFile(dir.path("t.h5"), t, {"test", "", {}});
+  const TrajectoryData read = ReadTrajectoryFile(dir.path("t.h5"));
+  const NodalBeamStates& back = read.Body("beam", "t.h5").nodal;
+  const NodalBeamStates& in = t.bodies[0].nodal;
+  EXPECT_TRUE(back.spatial);
+  EXPECT_EQ(back.q, in.q);
+  EXPECT_EQ(back.v, in.v);
+  EXPECT_EQ(back.element_axes, in.element_axes);
+  EXPECT_EQ(back.element_GJ_Nm2, in.element_GJ_Nm2);
+  struct Case {
+    const char* what;
+    std::function<void(NodalBeamStates&)> damage;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"zero quaternion", [](NodalBeamStates& b) { b.q.block<1, 4>(1, 7 + 3).setZero(); },
+       "the quaternion of node 2 at step 1 (t = 0.1 s) has length 0"},
+      {"sheared axes", [](NodalBeamStates& b) { b.element_axes(1, 9 + 1) += 0.1; },
+       "element_axes of element 11 (node b): not a rotation"},
+      {"mirrored axes", [](NodalBeamStates& b) { b.element_axes.row(0).head<3>() *= -1; },
+       "element_axes of element 10 (node a): not a rotation"},
+      {"GJ = 0", [](NodalBeamStates& b) { b.element_GJ_Nm2[1] = 0; }, "element_GJ_Nm2 of element 11 must be > 0"},
+      {"GJ missing", [](NodalBeamStates& b) { b.element_GJ_Nm2.resize(1); }, "element_GJ_Nm2 one value per element"},
+  };
+  for (const auto& c : cases) {
+    TrajectoryData bad = t;
+    c.damage(bad.bodies[0].nodal);
+    const std::string message = testing::ErrorOf([&] { WriteTrajectoryFile(dir.path("bad.h5"), bad, {"test", "", {}}); });
+    EXPECT_NE(message.find(c.message), std::string::npos) << c.what << ": " << message;
+  }
+  // ReadTrajectoryFile runs the same validation (a file written by another program).
 }
 
 // A case label is also made for files being refused: out-of-range indices are named, not read past

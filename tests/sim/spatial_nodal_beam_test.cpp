@@ -60,7 +60,7 @@ TEST(SpatialNodalPendulum, EnergyAndAngularMomentumConservedUndamped) {
   EXPECT_GT(e.col(2).maxCoeff() / scale, 1e-5);  // it really bends
   EXPECT_LT(drift, 1e-9);  // measured 5.6e-12; fails with the spins' node-frame mapping transposed
   EXPECT_LT(h_drift / h_scale, 1e-10);  // measured 3e-14; 5.6e-8 without the gyroscopic moments
-  // It really moves out of the x-y plane and twists: the tip leaves z = 0.
+  // It really moves out of the x-y plane: the tip leaves z = 0.
   EXPECT_GT(nb.q.col(7 * (n - 1) + 2).cwiseAbs().maxCoeff(), 0.05);
 }
 
@@ -98,6 +98,8 @@ TEST(SpatialNodalFourBar, EqualsThePlanarNodalFourBar) {
     const std::string s(f);
     const CommandResult sim = RunTool("flexstress-sim", "-q --scene " + dir.path(s + ".toml") + " -o " + dir.path(s + "_t.h5"));
     ASSERT_EQ(sim.exit_code, 0) << sim.output;
+    // The links' general sections give no Iy or J: the spatial run says what it assumed.
+    EXPECT_EQ(sim.output.find("so the spatial beam assumes Iy = Iz") != std::string::npos, s == "spatial") << sim.output;
     const CommandResult rec = RunTool("flexstress-recover", "-q --trajectory " + dir.path(s + "_t.h5") + " --points " +
                                                                 dir.path("points.toml") + " -o " + dir.path(s + "_s.h5"));
     ASSERT_EQ(rec.exit_code, 0) << rec.output;
