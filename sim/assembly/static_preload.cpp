@@ -118,7 +118,7 @@ std::string StaticPreload(const MultibodySystem& sys, double t, Eigen::VectorXd&
     moved = std::max(moved, (q - q0).segment(bm.qo, body.nq()).cwiseAbs().maxCoeff());
   }
   return "static preload of " + names + ": " + std::to_string(it) + " Newton steps, largest node coordinate change " +
-         FormatNumber(moved, "%.3g") + " (m or rad)";
+         FormatNumber(moved, "%.3g") + " (m, rad, or a quaternion component)";
 }
 
 }  // namespace flexstress::sim

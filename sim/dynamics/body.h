@@ -61,7 +61,8 @@ class Body {
   virtual Eigen::VectorXd InitialPositions() const = 0;
   virtual Eigen::VectorXd InitialVelocities() const = 0;
   virtual BodyState Evaluate(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v) const = 0;
-  /// q' for a velocity-space vector w (the kinematic equation q' = T_q w).
+  /// q' for a velocity-space vector w (the kinematic equation q' = T_q w). Must be linear in q for
+  /// a fixed w (MultibodySystem::Jacobian takes one difference of it per position column).
   virtual Eigen::VectorXd PositionRate(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::VectorXd& w) const = 0;
 
   /// Point of node `node` (index) and a body-fixed unit vector e there, turned with the node.
