@@ -51,6 +51,10 @@ add_test(NAME solid.calculix_reference
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(solid.calculix_reference PROPERTIES TIMEOUT 300)
 
+# The fuzz triage's classification of fixed reports (a sanitizer false positive is not a finding,
+# a leak through our code is).
+add_test(NAME fuzz.triage COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/triage_test.py ${PROJECT_SOURCE_DIR}/)
+
 # recover on trajectories written by an independent script (not flexstress-sim), CSV and HDF5,
 # with and without the derivatives ad, add (needs python3-h5py: scripts/install-deps).
 add_test(NAME recover.external_trajectory

@@ -8,7 +8,8 @@ CLASS
   libhdf5         the fault is inside the system HDF5 library (not instrumented, not ours): its
                   first frame is in libhdf5 and the memory involved is not flexstress's (no frame of
                   ours owns the stack slot or allocated the block). Recorded, reported, not failing.
-  not-reproduced  the replay ran clean (a timeout under load, say).
+  not-reproduced  the replay ran clean (a timeout under load, say), or reported only a known
+                  false positive of the sanitizer runtime (LeakSanitizer's thread-stack query).
 KIND       what went wrong (ASan error type, leak, UBSan, timeout, out-of-memory, an exception other
            than InputError / NumericalError, an abort).
 SIGNATURE  KIND and the first three frames that are not sanitizer, libFuzzer or libc runtime:
@@ -106,7 +107,16 @@ def main():
         if re.search(r"ERROR: |FINDING: |runtime error: |Assertion .* failed", line):
             start = i
             break
-    stack = relevant(frames(lines, start), root)
+    raw = frames(lines, start)
+    stack = relevant(raw, root)
+    if kind == "leak" and any("pthread_getattr_np" in fn for fn, _ in raw) and \
+            not any(owner(f, root) == "reader" for f in stack):
+        # LeakSanitizer's own thread-stack query (__sanitizer::GetThreadStackTopAndBottom calls
+        # pthread_getattr_np) racing a thread's start with the process exit, under
+        # fast_unwind_on_malloc=0: a false positive of the runtime (google/sanitizers#1836), seen
+        # once when a replay ran next to two fuzzers; no frame of ours allocated anything.
+        print("not-reproduced\tleak\tleak | LeakSanitizer thread-stack false positive\t-")
+        return
     if kind == "out-of-memory":
         # libFuzzer lists the largest live allocations, its own buffers first when the rest of
         # the memory sits in ASan's quarantine: the first allocation made by code of ours or of

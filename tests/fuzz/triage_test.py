@@ -1,0 +1,27 @@
+#!/usr/bin/python3
+"""tests/fuzz/triage.py on fixed reports: LeakSanitizer's thread-stack false positive (a leak that
+only glibc's pthread_getattr_np allocated, for the sanitizer runtime, google/sanitizers#1836) is
+not a finding; the same stack with a frame of ours is one, and stays a reader bug.
+
+    triage_test.py SOURCE_ROOT
+"""
+import os
+import subprocess
+import sys
+
+root = sys.argv[1] if len(sys.argv) > 1 else "/work/main/"
+here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "triage_cases")
+expected = {
+    "lsan_thread_stack_false_positive.txt": "not-reproduced",
+    "leak_in_our_code.txt": "reader",
+}
+fail = 0
+for name, cls in expected.items():
+    # The reports name /work/main/ as the source root; the classifier is told the same.
+    out = subprocess.run(["/usr/bin/python3", os.path.join(os.path.dirname(here), "triage.py"),
+                          os.path.join(here, name), "/work/main/"], capture_output=True, text=True, check=True).stdout
+    got = out.split("\t")[0]
+    print("%s: %s (expected %s)" % (name, out.strip(), cls))
+    if got != cls:
+        fail = 1
+sys.exit(fail)
