@@ -1,6 +1,6 @@
 // A nodal-beam body: its nodes are small rigid bodies of the planar formulation (x, y and frame
 // angle each, q = v-space, node-major), joined by co-rotational Euler-Bernoulli elements
-// (fem/corotational_beam.h). Joints and loads attach to any node. Planar scenes only.
+// (fem/corotational_beam.h). Joints and loads attach to any node. Planar scenes; spatial_nodal_beam_body.h is the 3D body.
 #pragma once
 
 #include "sim/dynamics/body.h"
