@@ -11,6 +11,15 @@ namespace flexstress::recover {
 
 namespace {
 
+// Id, end nodes and rest length of element e, the same for the planar and the spatial element.
+template <class Element>
+void SetTopology(const NodalBeamStates& beam, int e, Element& el) {
+  el.id = beam.elements.ids[static_cast<size_t>(e)];
+  el.node_a = IndexOfId(beam.node_ids, beam.element_node_a[static_cast<size_t>(e)]);
+  el.node_b = IndexOfId(beam.node_ids, beam.element_node_b[static_cast<size_t>(e)]);
+  el.length_m = beam.elements.length_m[e];
+}
+
 // Spatial beams: node poses from positions and unit quaternions.
 Eigen::MatrixXd SpatialEndResultants(const NodalBeamStates& beam) {
   const ElementTable& table = beam.elements;
@@ -18,10 +27,7 @@ Eigen::MatrixXd SpatialEndResultants(const NodalBeamStates& beam) {
   std::vector<fem::SpatialCorotationalElement> elements(static_cast<size_t>(n_el));
   for (int e = 0; e < n_el; ++e) {
     fem::SpatialCorotationalElement& el = elements[static_cast<size_t>(e)];
-    el.id = table.ids[static_cast<size_t>(e)];
-    el.node_a = IndexOfId(beam.node_ids, beam.element_node_a[static_cast<size_t>(e)]);
-    el.node_b = IndexOfId(beam.node_ids, beam.element_node_b[static_cast<size_t>(e)]);
-    el.length_m = table.length_m[e];
+    SetTopology(beam, e, el);
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) {
         el.axes_in_a(r, c) = beam.element_axes(e, 3 * r + c);
@@ -62,10 +68,7 @@ Eigen::MatrixXd NodalEndResultants(const NodalBeamStates& beam) {
   std::vector<fem::CorotationalElement> elements(static_cast<size_t>(n_el));
   for (int e = 0; e < n_el; ++e) {
     fem::CorotationalElement& el = elements[static_cast<size_t>(e)];
-    el.id = table.ids[static_cast<size_t>(e)];
-    el.node_a = IndexOfId(beam.node_ids, beam.element_node_a[static_cast<size_t>(e)]);
-    el.node_b = IndexOfId(beam.node_ids, beam.element_node_b[static_cast<size_t>(e)]);
-    el.length_m = table.length_m[e];
+    SetTopology(beam, e, el);
     el.alpha_a = beam.element_angles_rad(e, 0);
     el.alpha_b = beam.element_angles_rad(e, 1);
     el.EA_N = table.section(e, kE) * table.section(e, kA);
