@@ -175,7 +175,7 @@ echo "fuzz: data and seeds took $(($(date +%s) - seeds_start)) s ($(du -sh "$see
 # does not fail), "not-reproduced". The fuzzer runs in fork mode, so that it goes on after a
 # finding and every one is kept.
 replay() {  # TARGET FILE REPORT: runs one input alone; prints the triage line
-  ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0" timeout $((3 * timeout + 30)) "$bin/fuzz_$1" -timeout="$timeout" \
+  ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0:max_allocation_size_mb=$memory" timeout $((3 * timeout + 30)) "$bin/fuzz_$1" -timeout="$timeout" \
     -rss_limit_mb="$memory" -malloc_limit_mb="$memory" "$2" > "$3" 2>&1 || true
   /usr/bin/python3 tests/fuzz/triage.py "$3" "$root/"
 }

@@ -10,7 +10,7 @@ add_library(flexstress_sim
   dynamics/spatial_nodal_beam_body.cpp
   dynamics/nodal_beam_shared.cpp
   assembly/initial_assembly.cpp assembly/static_preload.cpp
-  run/equilibrated_dense_solver.cpp run/equilibrated_klu_solver.cpp run/ida_integrator.cpp run/output_march.cpp run/sim_run.cpp run/simulation.cpp)
+  run/equilibrated_dense_solver.cpp run/equilibrated_klu_solver.cpp run/generalized_alpha.cpp run/ida_integrator.cpp run/output_march.cpp run/sim_run.cpp run/simulation.cpp)
 add_library(flexstress::sim ALIAS flexstress_sim)
 target_link_libraries(flexstress_sim PUBLIC flexstress::common flexstress::fem Eigen3::Eigen
                       PRIVATE SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense

@@ -27,7 +27,8 @@ flexstress_test(sim_tests sim/fourbar_reference_test.cpp sim/multibody_rigid_tes
                 sim/multibody_extremes_test.cpp sim/multibody_joints_test.cpp
                 sim/inertia_invariants_test.cpp sim/nodal_beam_dynamics_test.cpp sim/stiffened_body_test.cpp
                 sim/load_breakpoints_test.cpp sim/step_control_test.cpp sim/initial_state_test.cpp
-                sim/sparse_jacobian_test.cpp sim/static_preload_test.cpp sim/spatial_nodal_beam_test.cpp)
+                sim/sparse_jacobian_test.cpp sim/static_preload_test.cpp sim/spatial_nodal_beam_test.cpp
+                sim/generalized_alpha_test.cpp)
 add_dependencies(sim_tests flexstress-sim)
 flexstress_test(pipeline_tests pipeline/beam_exact_test.cpp pipeline/bad_input_test.cpp pipeline/fourbar_trajectory_test.cpp
                 pipeline/fourbar_methods_test.cpp pipeline/variants_test.cpp pipeline/fourbar_stiffening_test.cpp

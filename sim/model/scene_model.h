@@ -141,6 +141,11 @@ struct TimeSettings {
   bool equilibrate = true;       ///< equilibrated LU of IDA's iteration matrix (false: plain dense LU)
   /// "auto" (sparse when a body is a nodal beam), "dense" or "sparse" (KLU on the DAE's pattern).
   std::string linear_solver = "auto";
+  /// "ida" (variable order and step, error-controlled) or "generalized_alpha" (a fixed step
+  /// step_s, numerical damping rho_inf of the modes the step does not resolve; sim/run/generalized_alpha.h).
+  std::string integrator = "ida";
+  double step_s = 0;       ///< generalized_alpha: the largest step (0: not given)
+  double rho_inf = 0.8;    ///< generalized_alpha: spectral radius at infinite frequency
 };
 
 struct MultibodyModel {

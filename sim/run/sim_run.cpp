@@ -21,10 +21,11 @@ namespace {
 
 std::string Fmt(double v) { return FormatNumber(v); }
 
-// Warnings about nodal beams, before the run. An undamped nodal beam rings at its element modes (up to about 1e6 rad/s) from the start for the
-// whole run: IDA follows them, at hundreds of times the cost of a damped run, and the stresses carry
-// that ringing (docs/nodal-beams.md §2). Printed with -q too: the user should hear it before the
-// run, not after.
+// Warnings about nodal beams, before the run. Under IDA an undamped nodal beam rings at its
+// element modes (up to about 1e7 rad/s) from the start for the whole run: IDA follows them, at
+// hundreds of times the cost of a damped run, and the stresses carry that ringing
+// (docs/nodal-beams.md §2). The generalised-alpha integrator damps those modes numerically, so
+// it gets no warning. Printed with -q too: the user should hear it before the run, not after.
 void WarnNodalBeams(const Scene& scene) {
   for (const auto& b : scene.multibody.bodies) {
     if (b.kind != BodyKind::kNodalBeam) continue;
@@ -33,13 +34,15 @@ void WarnNodalBeams(const Scene& scene) {
     if (scene.formulation == Formulation::kSpatial && !b.nodal.spatial_assumption.empty()) {
       std::fprintf(stderr, "flexstress-sim: warning: nodal beam '%s': %s\n", b.name.c_str(), b.nodal.spatial_assumption.c_str());
     }
-    if (b.nodal.beta_s > 0) continue;
+    if (b.nodal.beta_s > 0 || scene.time.integrator == "generalized_alpha") continue;
     std::fprintf(stderr,
                  "flexstress-sim: warning: nodal beam '%s' is undamped: its element modes ring from the start for the "
                  "whole run, which costs hundreds of times a damped run (the four-bar: 500 times a 2 %% run) and "
                  "puts that ringing into the stresses (26 %% of the range at the four-bar's coupler midspan). A "
                  "light damping_ratio removes both: 1e-3 costs 3 times the 2 %% run and moves the stresses by 3.6 %% "
-                 "of the range from 1e-5 (docs/nodal-beams.md §2)\n",
+                 "of the range from 1e-5. Or keep it undamped and integrate with [time] integrator = "
+                 "\"generalized_alpha\" (step_s = 2.5e-4 s on the four-bar: 1.6 %% of the range from 1e-5, at about "
+                 "the cost of the 2 %% run; docs/nodal-beams.md §2)\n",
                  b.name.c_str());
   }
 }

@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 #include "common/error.h"
 #include "common/format.h"
 #include "sim/assembly/initial_assembly.h"
 #include "sim/dynamics/multibody_system.h"
+#include "sim/run/generalized_alpha.h"
 #include "sim/run/output_march.h"
 
 namespace flexstress::sim {
@@ -87,8 +89,25 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
                          const Eigen::Ref<const Eigen::VectorXd>& yyp, Eigen::Ref<Eigen::MatrixXd> J) {
     sys.Jacobian(t, cj, yy, yyp, J);
   };
-  IdaIntegrator ida(sys.n(), residual, jacobian, Settings(sys, time, y), model.file);
-  progress.Line("linear solver: " + ida.linear_solver() + " (" + std::to_string(sys.n()) + " unknowns)");
+  const IdaSettings ida_settings = Settings(sys, time, y);
+  const bool alpha = time.integrator == "generalized_alpha";
+  std::unique_ptr<IdaIntegrator> ida;
+  std::unique_ptr<GeneralizedAlphaIntegrator> ga;
+  if (alpha) {
+    GeneralizedAlphaSettings g;
+    g.rho_inf = time.rho_inf;
+    g.step_s = time.step_s;
+    g.rtol = time.rtol;
+    g.atol = ida_settings.atol_vector;
+    g.sparse_column_starts = ida_settings.sparse_column_starts;
+    g.sparse_rows = ida_settings.sparse_rows;
+    ga = std::make_unique<GeneralizedAlphaIntegrator>(sys.n(), sys.nq() + sys.nv(), residual, jacobian, g, model.file);
+    progress.Line("integrator: generalised-alpha, step " + Fmt(time.step_s) + " s, rho_inf " + Fmt(time.rho_inf) +
+                  "; linear solver: " + ga->linear_solver() + " (" + std::to_string(sys.n()) + " unknowns)");
+  } else {
+    ida = std::make_unique<IdaIntegrator>(sys.n(), residual, jacobian, ida_settings, model.file);
+    progress.Line("linear solver: " + ida->linear_solver() + " (" + std::to_string(sys.n()) + " unknowns)");
+  }
   const std::vector<bool> mask = sys.DifferentialMask();
 
   const Eigen::VectorXd times = OutputTimes(time.t_end_s, time.output_step_s);
@@ -173,9 +192,13 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
   size_t order_changes_reported = 0;
   auto advance = [&](double tout, double tstop) {
     try {
-      ida.Advance(tout, tstop, y, yp);
-      for (; order_changes_reported < ida.order_changes().size(); ++order_changes_reported) {
-        const OrderChange& c = ida.order_changes()[order_changes_reported];
+      if (alpha) {
+        ga->Advance(tout, y, yp);
+        return;
+      }
+      ida->Advance(tout, tstop, y, yp);
+      for (; order_changes_reported < ida->order_changes().size(); ++order_changes_reported) {
+        const OrderChange& c = ida->order_changes()[order_changes_reported];
         const std::string window = " s: " + std::to_string(c.failures) + " error-test failures in the last " +
                                    std::to_string(c.steps) + " steps";
         if (c.growth_to > 0) {
@@ -190,7 +213,11 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
     } catch (const NumericalError& e) {
       double t_fail = 0;
       Eigen::VectorXd y_fail;
-      ida.Current(t_fail, y_fail);
+      if (alpha) {
+        ga->Current(t_fail, y_fail);
+      } else {
+        ida->Current(t_fail, y_fail);
+      }
       std::string why = e.what();
       if (y_fail.size() == sys.n() && sys.n_active_rows() > 0) {
         int row = -1;
@@ -210,21 +237,32 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
   };
 
   result.start_conditioning = start_conditioning;
-  ida.Start(0.0, y, yp, mask);
+  auto start_at = [&](double t) {
+    if (alpha) {
+      ga->Start(t, y, yp);
+    } else {
+      ida->Start(t, y, yp, mask);
+    }
+  };
+  start_at(0.0);
   MarchOutputs(
       times, breaks, advance,
       [&](double tb) {
         const Eigen::VectorXd q = y.head(sys.nq()), v = y.segment(sys.nq(), sys.nv());
         sys.ConsistentState(tb, q, v, y, yp);
-        ida.Start(tb, y, yp, mask);
+        start_at(tb);
       },
       [&](long k, double t_out) {
         record(k, t_out);
         progress.Update("t = " + Fmt(t_out) + " s of " + Fmt(times[n_out - 1]) + " s");
       });
-  result.stats = ida.stats();
-  result.order_changes = ida.order_changes();
-  result.final_order_limit = ida.order_limit();
+  if (alpha) {
+    result.stats = ga->stats();
+  } else {
+    result.stats = ida->stats();
+    result.order_changes = ida->order_changes();
+    result.final_order_limit = ida->order_limit();
+  }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_wall).count();
   return result;
 }

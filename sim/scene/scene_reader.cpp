@@ -74,6 +74,28 @@ void ParseTime(TomlTable& t, const MultibodyModel& m, TimeSettings& time) {
   time.max_step_growth = t.GetDouble("max_step_growth", 2.0);
   time.equilibrate = t.GetBool("equilibrate", true);
   time.linear_solver = t.GetChoice("linear_solver", {"auto", "dense", "sparse"}, "auto");
+  time.integrator = t.GetChoice("integrator", {"ida", "generalized_alpha"}, "ida");
+  if (time.integrator == "generalized_alpha") {
+    if (!t.Has("step_s")) {
+      t.Fail("integrator", "generalized_alpha integrates with a fixed step: give step_s (the largest step in s; "
+                           "docs/multibody.md §7 has the accuracy it buys)");
+    }
+    time.step_s = t.GetPositive("step_s");
+    if (!(time.step_s >= 1e-6 * time.output_step_s && time.step_s <= time.output_step_s * (1 + 1e-12))) {
+      t.Fail("step_s", FormatNumber(time.step_s) + " s is outside [1e-6, 1] times the output step (" +
+                           FormatNumber(time.output_step_s) + " s): each output interval is split into equal steps of "
+                           "at most step_s, at most a million of them");
+    }
+    time.rho_inf = t.GetDouble("rho_inf", 0.8);
+    if (!(time.rho_inf >= 0 && time.rho_inf <= 1)) {
+      t.Fail("rho_inf", FormatNumber(time.rho_inf) + " is outside [0, 1] (the spectral radius at infinite frequency: 1 "
+                            "keeps every mode, 0 damps the unresolved ones in one step)");
+    }
+  } else {
+    for (const char* key : {"step_s", "rho_inf"}) {
+      if (t.Has(key)) t.Fail(key, "is a key of integrator = \"generalized_alpha\"; IDA chooses its own steps");
+    }
+  }
   if (!(time.max_step_growth >= 1.1 && time.max_step_growth <= 4)) {
     t.Fail("max_step_growth", FormatNumber(time.max_step_growth) + " is outside [1.1, 4] (the largest factor by which IDA may "
                               "grow its step after a successful one; IDA's own default is 2)");

@@ -89,6 +89,11 @@ TEST(NodalBadInput, RefusalsNameTheItem) {
   const CommandResult damped = RunTool("flexstress-sim", "--scene " + dir.path("d.toml") + " -o " + dir.path("d.h5") + " -q");
   ASSERT_EQ(damped.exit_code, 0) << damped.output;
   EXPECT_EQ(damped.output.find("undamped"), std::string::npos) << damped.output;
+  // Nor is an undamped one under generalised-alpha, which damps the element modes numerically.
+  WriteText(dir.path("g.toml"), ReplaceFirst(scene, "[time]\n", "[time]\nintegrator = \"generalized_alpha\"\nstep_s = 1e-3\n"));
+  const CommandResult alpha = RunTool("flexstress-sim", "--scene " + dir.path("g.toml") + " -o " + dir.path("g.h5") + " -q");
+  ASSERT_EQ(alpha.exit_code, 0) << alpha.output;
+  EXPECT_EQ(alpha.output.find("undamped"), std::string::npos) << alpha.output;
   const CommandResult r = RunTool("flexstress-recover", "-q --trajectory " + dir.path("t.h5") + " --points " +
                                                             dir.path("pts.toml") + " -o " + dir.path("s.h5"));
   EXPECT_EQ(r.exit_code, 1) << "point on a missing element: " << r.output;
