@@ -4,7 +4,7 @@
 // their amplitude to O((h omega)^3) per step; modes far above it (the element-scale modes of a
 // nodal beam, 1e7 rad/s) are damped by the factor rho_inf per step. That is what an undamped
 // nodal beam needs: IDA's error test insists on following such modes, and costs 1000 times a
-// damped run (docs/nodal-beams.md §2; docs/multibody.md §7).
+// damped run (docs/nodal-beams.md §2; docs/multibody.md §6, "The generalised-alpha integrator").
 //
 // One step from (t_n, y_n, y'_n) to t_n + h solves for z = y_{n+1}:
 //   y'_{n+1} = (z - y_n - h (1 - gamma) y'_n) / (gamma h)          (first n_state entries)

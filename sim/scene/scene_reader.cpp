@@ -78,7 +78,7 @@ void ParseTime(TomlTable& t, const MultibodyModel& m, TimeSettings& time) {
   if (time.integrator == "generalized_alpha") {
     if (!t.Has("step_s")) {
       t.Fail("integrator", "generalized_alpha integrates with a fixed step: give step_s (the largest step in s; "
-                           "docs/multibody.md §7 has the accuracy it buys)");
+                           "docs/multibody.md §6, \"The generalised-alpha integrator\", has the accuracy it buys)");
     }
     time.step_s = t.GetPositive("step_s");
     if (!(time.step_s >= 1e-6 * time.output_step_s && time.step_s <= time.output_step_s * (1 + 1e-12))) {
