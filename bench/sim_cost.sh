@@ -9,6 +9,10 @@
 # tolerance, variant and number of modes over its damping cells; the figure of merit is the worst
 # cell over the cheapest cell of the row (target: at most 3). Cells are cut at CAP seconds (printed as
 # >CAP). Prints wall time per cell (the simulation's own "integrated to" figure) and steps.
+# VARIANTS="alpha" runs the generalised-alpha integrator instead, at ALPHA_STEPS steps per output
+# (default 1; rho_inf 0.8; no tolerance, so one table per scene), and prints with each cell the
+# error of the first mode's coordinate against IDA at rtol 1e-10 of the same cell, in % of its
+# range (worst flexible body).
 # Usage: bench/sim_cost.sh [build-dir]     (CAP=60, SCENES="slider_crank fourbar", RTOLS="1e-6 1e-8 1e-10")
 set -euo pipefail
 BUILD=${1:-build}
@@ -34,24 +38,56 @@ cell() {  # scene rtol damping modes variant -> "seconds steps" (or ">CAP -")
   case $variant in
     baseline) args+=(--set time.equilibrate=false --set time.automatic_order=false) ;;
     limited) args+=(--set time.equilibrate=false --set time.max_step_growth=1.5 --set time.automatic_order=true) ;;
+    alpha) args+=(--set time.integrator=generalized_alpha --set "time.step_s=$(awk -v h="${output_step[$scene]}" \
+                    -v k="${ALPHA_STEPS:-1}" 'BEGIN { printf "%.17g", h / k }')") ;;
   esac
   for l in ${links[$scene]}; do
     args+=(--modes "$l=$DIR/${scene}_$l.h5" --set "bodies.$l.modes_used=$m" --set "bodies.$l.damping_ratio=$zeta")
   done
-  if line=$(timeout "$CAP" "$SIM" --scene "pipelines/$scene/scene.toml" "${args[@]}" -o "$DIR/t.h5" \
+  local out=$DIR/t.h5
+  [ "$variant" = reference ] && out=$DIR/ref_${scene}_${zeta}_$m.h5
+  if line=$(timeout "$CAP" "$SIM" --scene "pipelines/$scene/scene.toml" "${args[@]}" -o "$out" \
               --rtol "$rtol" --atol "$(awk -v r="$rtol" 'BEGIN { print r / 100 }')" 2>&1 | grep 'integrated to'); then
     echo "$(sed -E 's/.* ([0-9.e+-]+) s; max constraint.*/\1/' <<< "$line") $(sed -E 's/.*: ([0-9]+) steps.*/\1/' <<< "$line")"
+    if [ "$variant" = alpha ]; then
+      /usr/bin/python3 - "$out" "$DIR/ref_${scene}_${zeta}_$m.h5" <<'PY' >> "$DIR/errors"
+import h5py, numpy as np, sys
+a, r = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
+worst = 0.0
+for b in r["bodies"]:
+    ref = r["bodies"][b]["a"][()]
+    if ref.shape[1] == 0:
+        continue
+    x = a["bodies"][b]["a"][()][:, 0]
+    worst = max(worst, float(np.abs(x - ref[:, 0]).max() / np.ptp(ref[:, 0])))
+print("%.2g" % (100 * worst))
+PY
+    fi
   else
     echo ">$CAP -"
   fi
 }
+# The generalised-alpha cells' step: an output step of each scene (its outputs_per_cycle over its
+# crank period), and their references, IDA at rtol 1e-10.
+declare -A output_step=([slider_crank]=$(awk 'BEGIN { printf "%.17g", 2 * 3.141592653589793 / 150 / 360 }')
+                        [fourbar]=$(awk 'BEGIN { printf "%.17g", 60 / 340 / 360 }'))
+if [[ " ${VARIANTS:-} " == *" alpha "* ]]; then
+  for scene in $SCENES; do
+    for m in "${MODES[@]}"; do
+      for z in "${DAMPING[@]}"; do cell "$scene" 1e-10 "$z" "$m" reference > /dev/null; done
+    done
+  done
+fi
 for scene in $SCENES; do
   for rtol in $RTOLS; do
     for variant in ${VARIANTS:-defaults baseline}; do
+      # generalised-alpha has no tolerance: one table per scene.
+      if [ "$variant" = alpha ] && [ "$rtol" != "${RTOLS%% *}" ]; then continue; fi
       case $variant in
         defaults) label="defaults (equilibrated LU, automatic order)" ;;
         baseline) label="baseline (plain LU, fixed order limit 4)" ;;
         limited) label="limited (plain LU, step growth 1.5, automatic order)" ;;
+        alpha) label="generalised-alpha, ${ALPHA_STEPS:-1} step(s) per output, rho_inf 0.8 (cell: wall [s] (steps) mode-1 error [%])" ;;
       esac
       echo
       echo "$scene, rtol $rtol, $label: wall [s] (steps)"
@@ -62,8 +98,13 @@ for scene in $SCENES; do
         printf '%-8s' "$m"
         best=1e30 worst=0 capped=0
         for z in "${DAMPING[@]}"; do
+          : > "$DIR/errors"
           read -r s n <<< "$(cell "$scene" "$rtol" "$z" "$m" "$variant")"
-          printf '%18s' "$s ($n)"
+          if [ "$variant" = alpha ]; then
+            printf '%24s' "$s ($n) $(cat "$DIR/errors")"
+          else
+            printf '%18s' "$s ($n)"
+          fi
           if [[ "$s" == '>'* ]]; then capped=1; s=$CAP; fi
           best=$(awk -v a="$best" -v b="$s" 'BEGIN { print (b < a) ? b : a }')
           worst=$(awk -v a="$worst" -v b="$s" 'BEGIN { print (b > a) ? b : a }')

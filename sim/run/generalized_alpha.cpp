@@ -139,8 +139,10 @@ struct GeneralizedAlphaIntegrator::Impl {
         Stage(h);  // y'_{n+1} of the converged z
         // A slow iteration means the matrix has aged: form a new one at the next step. (The
         // nodal four-bar: a fresh matrix converges in 2 iterations, one a step old in 5 to 7, as
-        // the stiff elements rotate; refreshing after 3 or more iterations was the cheapest.)
-        if (it >= 2) factored = false;
+        // the stiff elements rotate. Refreshing after 4 or more iterations was the cheapest on
+        // it and on the 8-mode modal four-bar; after 3 or more cost the 8-mode one 1.4 to 1.9
+        // times as much, refreshing every step the nodal one 1.5 times.)
+        if (it >= 3) factored = false;
         return true;
       }
       previous = norm;
