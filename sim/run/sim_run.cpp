@@ -115,6 +115,7 @@ SummaryRecord SimSummary::Record() const {
           {"ida_nonlinear_failures", std::to_string(stats.nonlinear_failures)},
           {"rtol", Fmt(rtol)},
           {"atol", Fmt(atol)},
+          {"integrator", integrator},
           {"redundant_constraint_rows", std::to_string(redundant_rows)},
           {"max_position_residual", Fmt(max_position_residual)},
           {"max_velocity_residual", Fmt(max_velocity_residual)},
@@ -122,6 +123,10 @@ SummaryRecord SimSummary::Record() const {
           {"stiffened_bodies", names.empty() ? "-" : names},
           {"passes", std::to_string(passes)},
           {"seconds", Fmt(seconds)}};
+  if (integrator == "generalized_alpha") {
+    r.push_back({"step_s", Fmt(step_s)});
+    r.push_back({"rho_inf", Fmt(rho_inf)});
+  }
   for (const auto& [body, ax] : axial) AddAxialSummary(body, ax, r);
   for (const auto& [body, lr] : linear_range) AddLinearRangeSummary(body, lr, r);
   return r;
@@ -212,6 +217,9 @@ SimSummary RunSim(const SimOptions& options) {
   summary.stats = r.stats;
   summary.rtol = scene.time.rtol;
   summary.atol = scene.time.atol;
+  summary.integrator = scene.time.integrator;
+  summary.step_s = scene.time.step_s;
+  summary.rho_inf = scene.time.rho_inf;
   summary.redundant_rows = static_cast<int>(r.redundant_rows.size());
   summary.max_position_residual = tr.position_residual.maxCoeff();
   summary.max_velocity_residual = tr.velocity_residual.maxCoeff();

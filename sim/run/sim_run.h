@@ -35,6 +35,8 @@ struct SimSummary {
   long n_steps_out = 0;
   IdaStats stats;
   double rtol = 0, atol = 0;
+  std::string integrator = "ida";   ///< "ida" or "generalized_alpha"
+  double step_s = 0, rho_inf = 0;   ///< generalized_alpha only
   int redundant_rows = 0;
   double max_position_residual = 0, max_velocity_residual = 0;
   double min_constraint_conditioning = 1;

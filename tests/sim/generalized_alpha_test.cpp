@@ -215,6 +215,14 @@ TEST(GeneralizedAlpha, TimeKeysAreCheckedByName) {
     EXPECT_NE(r.output.find("p.toml"), std::string::npos) << r.output;
     EXPECT_FALSE(FileExists(dir.path("t.h5")));
   }
+  // A valid run names its integrator, step and rho_inf in the summary (and the file's attributes).
+  WriteText(dir.path("p.toml"), DoublePendulum("integrator = \"generalized_alpha\"\nstep_s = 5e-3\nrho_inf = 0.6\n"));
+  const CommandResult ok = RunTool("flexstress-sim", "--scene " + dir.path("p.toml") + " -o " + dir.path("t.h5"));
+  ASSERT_EQ(ok.exit_code, 0) << ok.output;
+  for (const char* line : {"summary: integrator = generalized_alpha", "summary: step_s = 0.005", "summary: rho_inf = 0.6",
+                           "summary: ida_steps = 200", "integrator: generalised-alpha, step 0.005 s, rho_inf 0.6"}) {
+    EXPECT_NE(ok.output.find(line), std::string::npos) << line << "\n" << ok.output;
+  }
 }
 
 }  // namespace
