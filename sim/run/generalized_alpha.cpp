@@ -37,6 +37,7 @@ struct GeneralizedAlphaIntegrator::Impl {
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> sparse_lu;
   bool analysed = false;
   Eigen::VectorXd yp_previous;
+  double h_previous = 0;
   bool have_previous = false;
 
   // Work vectors, kept for the run.
@@ -69,6 +70,7 @@ struct GeneralizedAlphaIntegrator::Impl {
 
   // The iteration matrix dR/dz at the current z (after Residual set the alpha-point state).
   bool Factor(double h) {
+    factored = false;  // the scales and the LU are overwritten below, valid only on success
     const double cj = alpha_m / (alpha_f * gamma * h);
     jacobian(t + alpha_f * h, cj, y_alpha, yp_alpha, J);
     ++stats.jacobian_evals;
@@ -119,11 +121,14 @@ struct GeneralizedAlphaIntegrator::Impl {
     return std::sqrt((v.array() / w).square().mean());
   }
 
-  // Newton's iteration from the predictor; false when it does not converge.
-  bool Newton(double h, bool fresh) {
+  // Newton's iteration from the predictor; false when it does not converge. `formed` tells
+  // whether it formed a new matrix (then a retry with a fresh one would repeat it).
+  bool Newton(double h, bool fresh, bool& formed) {
+    formed = false;
     z = z_predicted;
     if (!Residual(h)) return false;
     if (fresh || !factored || std::abs(factored_h - h) > 1e-9 * h) {
+      formed = true;
       if (!Factor(h)) return false;
     }
     double previous = 0;
@@ -155,21 +160,26 @@ struct GeneralizedAlphaIntegrator::Impl {
   bool Step(double h) {
     // Predictor: y' extrapolated linearly from the last two steps (second order; the constant y'
     // of the first step after a start is first order), which saves Newton iterations.
+    // With r = h / h_previous: y'_{n+1} ~ y'_n + r (y'_n - y'_{n-1}).
     z_predicted = y;
     if (have_previous) {
-      z_predicted.head(ns) += h * ((1 + gamma) * yp.head(ns) - gamma * yp_previous.head(ns));
+      const double r = h / h_previous;
+      z_predicted.head(ns) += h * ((1 + gamma * r) * yp.head(ns) - gamma * r * yp_previous.head(ns));
     } else {
       z_predicted.head(ns) += h * yp.head(ns);
     }
-    bool ok = Newton(h, false);
+    bool formed = false;
+    bool ok = Newton(h, false, formed);
     if (!ok) {
       ++stats.nonlinear_failures;
-      ok = Newton(h, true);  // a fresh Jacobian at the predictor
+      if (formed) return false;  // the matrix was fresh already: halve instead
+      ok = Newton(h, true, formed);  // a fresh matrix at the predictor
       if (!ok) ++stats.nonlinear_failures;
     }
     if (!ok) return false;
     y = z;
     yp_previous = yp;
+    h_previous = h;
     have_previous = true;
     yp.head(ns) = yp_next.head(ns);
     t += h;
@@ -246,7 +256,9 @@ void GeneralizedAlphaIntegrator::Start(double t0, const Eigen::VectorXd& y0, con
 void GeneralizedAlphaIntegrator::Advance(double tout, Eigen::VectorXd& y, Eigen::VectorXd& yp) {
   Impl& m = *impl_;
   const double span = tout - m.t;
-  if (span > 0) {
+  // A span of rounding size (an output an ulp past a breakpoint) is no step: one of 1e-17 s
+  // would leave z = y_n in rounding and set y' to -rho_inf y'_n.
+  if (span > 1e-9 * m.settings.step_s) {
     const double steps = std::max(1.0, std::ceil(span / m.settings.step_s - 1e-9));
     const double h = span / steps;
     for (long k = 0; k < static_cast<long>(steps); ++k) m.StepOrHalve(h, 0);

@@ -12,8 +12,8 @@
 //   rows [n_state, n):   F(t_{n+1}, z, y'_{n+1}) = 0
 // with alpha_m = (3 - rho_inf) / (2 (1 + rho_inf)), alpha_f = 1 / (1 + rho_inf),
 // gamma = 1/2 + alpha_m - alpha_f. The entries [n_state, n) of y are algebraic (multipliers):
-// they enter the first rows as z itself, and the rows [n_state, n) are the constraints, met
-// exactly at every step (as in Arnold and Bruls 2007 for the second-order form).
+// they enter the first rows as z itself, and the rows [n_state, n) are the constraints, met at
+// every step to Newton's tolerance (as in Arnold and Bruls 2007 for the second-order form).
 #pragma once
 
 #include <memory>

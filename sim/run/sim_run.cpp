@@ -24,8 +24,8 @@ std::string Fmt(double v) { return FormatNumber(v); }
 // Warnings about nodal beams, before the run. Under IDA an undamped nodal beam rings at its
 // element modes (up to about 1e7 rad/s) from the start for the whole run: IDA follows them, at
 // hundreds of times the cost of a damped run, and the stresses carry that ringing
-// (docs/nodal-beams.md §2). The generalised-alpha integrator damps those modes numerically, so
-// it gets no warning. Printed with -q too: the user should hear it before the run, not after.
+// (docs/nodal-beams.md §2). The generalised-alpha integrator damps those modes numerically
+// (rho_inf < 1), so it gets no warning. Printed with -q too: the user should hear it before the run, not after.
 void WarnNodalBeams(const Scene& scene) {
   for (const auto& b : scene.multibody.bodies) {
     if (b.kind != BodyKind::kNodalBeam) continue;
@@ -34,7 +34,7 @@ void WarnNodalBeams(const Scene& scene) {
     if (scene.formulation == Formulation::kSpatial && !b.nodal.spatial_assumption.empty()) {
       std::fprintf(stderr, "flexstress-sim: warning: nodal beam '%s': %s\n", b.name.c_str(), b.nodal.spatial_assumption.c_str());
     }
-    if (b.nodal.beta_s > 0 || scene.time.integrator == "generalized_alpha") continue;
+    if (b.nodal.beta_s > 0 || (scene.time.integrator == "generalized_alpha" && scene.time.rho_inf < 1)) continue;
     std::fprintf(stderr,
                  "flexstress-sim: warning: nodal beam '%s' is undamped: its element modes ring from the start for the "
                  "whole run, which costs hundreds of times a damped run (the four-bar: 500 times a 2 %% run) and "

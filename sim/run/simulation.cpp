@@ -228,6 +228,8 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
         if (cond < 1e-2 * start_conditioning) {
           why += ": the mechanism is at or near a singular (toggle, dead-centre) position, where the joints lock or "
                  "the driver cannot move it. Check the link lengths and the driver, or start away from that position.";
+        } else if (alpha) {
+          why += ". Likely cause: a step too large for the scene's fastest motion; try a smaller step_s.";
         } else {
           why += ". Likely cause: a very stiff or very fast scene; try a larger atol, or fewer modes.";
         }

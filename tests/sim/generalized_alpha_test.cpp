@@ -33,7 +33,7 @@ struct Oscillator {
     };
   }
   // x(t) from x(0) = 1, v(0) = 0 after `steps` steps of h.
-  Eigen::VectorXd Run(double rho_inf, double h, int steps) const {
+  Eigen::VectorXd Run(double rho_inf, double h, int steps, sim::IdaStats* stats = nullptr) const {
     sim::GeneralizedAlphaSettings s;
     s.rho_inf = rho_inf;
     s.step_s = h;
@@ -45,6 +45,7 @@ struct Oscillator {
     ga.Start(0, y0, yp0);
     Eigen::VectorXd y, yp;
     ga.Advance(h * steps, y, yp);
+    if (stats) *stats = ga.stats();
     return y;
   }
 };
@@ -56,8 +57,15 @@ TEST(GeneralizedAlpha, RhoOneIsTheTrapezoidalRule) {
   o.omega = 3.0;
   const double h = 0.5 / o.omega;
   const int n = 1000;
-  const Eigen::VectorXd y = o.Run(1.0, h, n);
+  sim::IdaStats stats;
+  const Eigen::VectorXd y = o.Run(1.0, h, n, &stats);
   const double phase = n * 2 * std::atan(h * o.omega / 2);
+  // Linear: Newton converges in one correction (the second only confirms it), and the one
+  // matrix serves every step.
+  EXPECT_EQ(stats.steps, n);
+  EXPECT_EQ(stats.residual_evals, 2 * n);
+  EXPECT_EQ(stats.jacobian_evals, 1);
+  EXPECT_EQ(stats.nonlinear_failures, 0);
   EXPECT_NEAR(y[0], std::cos(phase), 1e-10);
   EXPECT_NEAR(y[1], -o.omega * std::sin(phase), 1e-9);
   EXPECT_NEAR(std::hypot(y[0], y[1] / o.omega), 1.0, 1e-12);
@@ -205,7 +213,7 @@ TEST(GeneralizedAlpha, TimeKeysAreCheckedByName) {
       {"integrator = \"generalized_alpha\"\nstep_s = 1e-3\nrho_inf = 1.5\n", "rho_inf: 1.5 is outside [0, 1]"},
       {"integrator = \"generalized_alpha\"\nstep_s = 0.02\n", "step_s: 0.02 s is outside [1e-6, 1] times the output step"},
       {"step_s = 1e-3\n", "step_s: is a key of integrator = \"generalized_alpha\""},
-      {"integrator = \"rk4\"\n", "integrator"},
+      {"integrator = \"rk4\"\n", "time.integrator: 'rk4' is not one of 'ida', 'generalized_alpha'"},
   };
   for (const auto& c : cases) {
     WriteText(dir.path("p.toml"), DoublePendulum(c.keys));

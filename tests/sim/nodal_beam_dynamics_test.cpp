@@ -94,6 +94,11 @@ TEST(NodalBadInput, RefusalsNameTheItem) {
   const CommandResult alpha = RunTool("flexstress-sim", "--scene " + dir.path("g.toml") + " -o " + dir.path("g.h5") + " -q");
   ASSERT_EQ(alpha.exit_code, 0) << alpha.output;
   EXPECT_EQ(alpha.output.find("undamped"), std::string::npos) << alpha.output;
+  // Unless rho_inf = 1, which damps nothing (the trapezoidal rule).
+  WriteText(dir.path("g1.toml"), ReplaceFirst(scene, "[time]\n", "[time]\nintegrator = \"generalized_alpha\"\nstep_s = 1e-3\nrho_inf = 1\n"));
+  const CommandResult trapezoidal = RunTool("flexstress-sim", "--scene " + dir.path("g1.toml") + " -o " + dir.path("g1.h5") + " -q");
+  ASSERT_EQ(trapezoidal.exit_code, 0) << trapezoidal.output;
+  EXPECT_NE(trapezoidal.output.find("warning: nodal beam 'link' is undamped"), std::string::npos) << trapezoidal.output;
   const CommandResult r = RunTool("flexstress-recover", "-q --trajectory " + dir.path("t.h5") + " --points " +
                                                             dir.path("pts.toml") + " -o " + dir.path("s.h5"));
   EXPECT_EQ(r.exit_code, 1) << "point on a missing element: " << r.output;
