@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <utility>
 
 #include "common/error.h"
 #include "common/format.h"
@@ -55,6 +56,66 @@ IdaSettings Settings(const MultibodySystem& sys, const TimeSettings& time, const
   return settings;
 }
 
+// The scene's integrator behind one face: IDA (variable order and step under the tolerances) or
+// generalised-alpha (a fixed step). Order changes exist only under IDA.
+class Integrator {
+ public:
+  Integrator(const MultibodySystem& sys, const TimeSettings& time, const IdaSettings& ida_settings,
+             IdaIntegrator::Residual residual, IdaIntegrator::Jacobian jacobian)
+      : mask_(sys.DifferentialMask()) {
+    if (time.integrator == "generalized_alpha") {
+      GeneralizedAlphaSettings g;
+      g.rho_inf = time.rho_inf;
+      g.step_s = time.step_s;
+      g.rtol = time.rtol;
+      g.atol = ida_settings.atol_vector;
+      g.sparse_column_starts = ida_settings.sparse_column_starts;
+      g.sparse_rows = ida_settings.sparse_rows;
+      alpha_ = std::make_unique<GeneralizedAlphaIntegrator>(sys.n(), sys.nq() + sys.nv(), std::move(residual),
+                                                            std::move(jacobian), g, sys.model().file);
+      description_ = "integrator: generalised-alpha, step " + Fmt(time.step_s) + " s, rho_inf " + Fmt(time.rho_inf) +
+                     "; linear solver: " + alpha_->linear_solver();
+    } else {
+      ida_ = std::make_unique<IdaIntegrator>(sys.n(), std::move(residual), std::move(jacobian), ida_settings, sys.model().file);
+      description_ = "linear solver: " + ida_->linear_solver();
+    }
+    description_ += " (" + std::to_string(sys.n()) + " unknowns)";
+  }
+  bool alpha() const { return alpha_ != nullptr; }
+  const std::string& description() const { return description_; }
+  void Start(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp) {
+    if (alpha_) {
+      alpha_->Start(t, y, yp);
+    } else {
+      ida_->Start(t, y, yp, mask_);
+    }
+  }
+  void Advance(double tout, double tstop, Eigen::VectorXd& y, Eigen::VectorXd& yp) {
+    if (alpha_) {
+      alpha_->Advance(tout, y, yp);
+    } else {
+      ida_->Advance(tout, tstop, y, yp);
+    }
+  }
+  void Current(double& t, Eigen::VectorXd& y) const {
+    if (alpha_) {
+      alpha_->Current(t, y);
+    } else {
+      ida_->Current(t, y);
+    }
+  }
+  IdaStats stats() const { return alpha_ ? alpha_->stats() : ida_->stats(); }
+  const std::vector<OrderChange>& order_changes() const { return alpha_ ? no_changes_ : ida_->order_changes(); }
+  int order_limit() const { return alpha_ ? 0 : ida_->order_limit(); }
+
+ private:
+  std::vector<bool> mask_;
+  std::unique_ptr<IdaIntegrator> ida_;
+  std::unique_ptr<GeneralizedAlphaIntegrator> alpha_;
+  std::vector<OrderChange> no_changes_;
+  std::string description_;
+};
+
 }  // namespace
 
 MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, const TimeSettings& time,
@@ -89,26 +150,8 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
                          const Eigen::Ref<const Eigen::VectorXd>& yyp, Eigen::Ref<Eigen::MatrixXd> J) {
     sys.Jacobian(t, cj, yy, yyp, J);
   };
-  const IdaSettings ida_settings = Settings(sys, time, y);
-  const bool alpha = time.integrator == "generalized_alpha";
-  std::unique_ptr<IdaIntegrator> ida;
-  std::unique_ptr<GeneralizedAlphaIntegrator> ga;
-  if (alpha) {
-    GeneralizedAlphaSettings g;
-    g.rho_inf = time.rho_inf;
-    g.step_s = time.step_s;
-    g.rtol = time.rtol;
-    g.atol = ida_settings.atol_vector;
-    g.sparse_column_starts = ida_settings.sparse_column_starts;
-    g.sparse_rows = ida_settings.sparse_rows;
-    ga = std::make_unique<GeneralizedAlphaIntegrator>(sys.n(), sys.nq() + sys.nv(), residual, jacobian, g, model.file);
-    progress.Line("integrator: generalised-alpha, step " + Fmt(time.step_s) + " s, rho_inf " + Fmt(time.rho_inf) +
-                  "; linear solver: " + ga->linear_solver() + " (" + std::to_string(sys.n()) + " unknowns)");
-  } else {
-    ida = std::make_unique<IdaIntegrator>(sys.n(), residual, jacobian, ida_settings, model.file);
-    progress.Line("linear solver: " + ida->linear_solver() + " (" + std::to_string(sys.n()) + " unknowns)");
-  }
-  const std::vector<bool> mask = sys.DifferentialMask();
+  Integrator integrator(sys, time, Settings(sys, time, y), residual, jacobian);
+  progress.Line(integrator.description());
 
   const Eigen::VectorXd times = OutputTimes(time.t_end_s, time.output_step_s);
   const long n_out = times.size();
@@ -192,13 +235,9 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
   size_t order_changes_reported = 0;
   auto advance = [&](double tout, double tstop) {
     try {
-      if (alpha) {
-        ga->Advance(tout, y, yp);
-        return;
-      }
-      ida->Advance(tout, tstop, y, yp);
-      for (; order_changes_reported < ida->order_changes().size(); ++order_changes_reported) {
-        const OrderChange& c = ida->order_changes()[order_changes_reported];
+      integrator.Advance(tout, tstop, y, yp);
+      for (; order_changes_reported < integrator.order_changes().size(); ++order_changes_reported) {
+        const OrderChange& c = integrator.order_changes()[order_changes_reported];
         const std::string window = " s: " + std::to_string(c.failures) + " error-test failures in the last " +
                                    std::to_string(c.steps) + " steps";
         if (c.growth_to > 0) {
@@ -213,11 +252,7 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
     } catch (const NumericalError& e) {
       double t_fail = 0;
       Eigen::VectorXd y_fail;
-      if (alpha) {
-        ga->Current(t_fail, y_fail);
-      } else {
-        ida->Current(t_fail, y_fail);
-      }
+      integrator.Current(t_fail, y_fail);
       std::string why = e.what();
       if (y_fail.size() == sys.n() && sys.n_active_rows() > 0) {
         int row = -1;
@@ -228,7 +263,7 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
         if (cond < 1e-2 * start_conditioning) {
           why += ": the mechanism is at or near a singular (toggle, dead-centre) position, where the joints lock or "
                  "the driver cannot move it. Check the link lengths and the driver, or start away from that position.";
-        } else if (alpha) {
+        } else if (integrator.alpha()) {
           why += ". Likely cause: a step too large for the scene's fastest motion; try a smaller step_s.";
         } else {
           why += ". Likely cause: a very stiff or very fast scene; try a larger atol, or fewer modes.";
@@ -239,32 +274,21 @@ MultibodyResult SimulateMultibody(const MultibodyModel& model, Formulation f, co
   };
 
   result.start_conditioning = start_conditioning;
-  auto start_at = [&](double t) {
-    if (alpha) {
-      ga->Start(t, y, yp);
-    } else {
-      ida->Start(t, y, yp, mask);
-    }
-  };
-  start_at(0.0);
+  integrator.Start(0.0, y, yp);
   MarchOutputs(
       times, breaks, advance,
       [&](double tb) {
         const Eigen::VectorXd q = y.head(sys.nq()), v = y.segment(sys.nq(), sys.nv());
         sys.ConsistentState(tb, q, v, y, yp);
-        start_at(tb);
+        integrator.Start(tb, y, yp);
       },
       [&](long k, double t_out) {
         record(k, t_out);
         progress.Update("t = " + Fmt(t_out) + " s of " + Fmt(times[n_out - 1]) + " s");
       });
-  if (alpha) {
-    result.stats = ga->stats();
-  } else {
-    result.stats = ida->stats();
-    result.order_changes = ida->order_changes();
-    result.final_order_limit = ida->order_limit();
-  }
+  result.stats = integrator.stats();
+  result.order_changes = integrator.order_changes();
+  result.final_order_limit = integrator.order_limit();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_wall).count();
   return result;
 }
