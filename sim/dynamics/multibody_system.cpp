@@ -172,6 +172,14 @@ void MultibodySystem::Residual(double t, const Eigen::Ref<const Eigen::VectorXd>
   r.segment(nq_ + nv_ + nc, nc) = c.phi;
 }
 
+void MultibodySystem::ConstraintResidual(double t, const Eigen::Ref<const Eigen::VectorXd>& y,
+                                         Eigen::Ref<Eigen::VectorXd> r) const {
+  const int nc = n_active_rows();
+  const ConstraintEval c = Active(AllConstraints(States(y), t, false));
+  r.head(nc) = c.C * y.segment(nq_, nv_) + c.phi_t;
+  r.tail(nc) = c.phi;
+}
+
 void MultibodySystem::Jacobian(double t, double cj, const Eigen::Ref<const Eigen::VectorXd>& y,
                                const Eigen::Ref<const Eigen::VectorXd>& yp, Eigen::Ref<Eigen::MatrixXd> J) const {
   const int N = n(), nc = n_active_rows();

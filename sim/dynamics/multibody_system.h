@@ -77,6 +77,10 @@ class MultibodySystem {
 
   void Residual(double t, const Eigen::Ref<const Eigen::VectorXd>& y, const Eigen::Ref<const Eigen::VectorXd>& yp,
                 Eigen::Ref<Eigen::VectorXd> r) const;
+  /// The constraint rows of Residual alone (velocity, then position: 2 n_active_rows()), without
+  /// the forces: for a scheme that takes them at another point than the dynamics
+  /// (generalised-alpha takes them at the step's end).
+  void ConstraintResidual(double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> r) const;
   /// dF/dy + cj dF/dy': exact in y', the multipliers and the linear velocity terms; forward
   /// differences in q (whole residual where a column reaches joints, loads or the mass matrix,
   /// body-local elsewhere) and in each body's own velocity-dependent forces.

@@ -19,6 +19,7 @@ struct GeneralizedAlphaIntegrator::Impl {
   int n = 0, ns = 0;
   IdaIntegrator::Residual residual;
   IdaIntegrator::Jacobian jacobian;
+  EndRows end_rows;
   GeneralizedAlphaSettings settings;
   std::string what;
   double alpha_m = 0, alpha_f = 0, gamma = 0;
@@ -61,9 +62,13 @@ struct GeneralizedAlphaIntegrator::Impl {
     residual(t + alpha_f * h, y_alpha, yp_alpha, r);
     ++stats.residual_evals;
     if (ns < n) {
-      residual(t + h, z, yp_next, r_end);
-      ++stats.residual_evals;
-      r.tail(n - ns) = r_end.tail(n - ns);
+      if (end_rows) {
+        end_rows(t + h, z, r.tail(n - ns));  // the constraints only: no forces (not counted)
+      } else {
+        residual(t + h, z, yp_next, r_end);
+        ++stats.residual_evals;
+        r.tail(n - ns) = r_end.tail(n - ns);
+      }
     }
     return r.allFinite();
   }
@@ -202,7 +207,7 @@ struct GeneralizedAlphaIntegrator::Impl {
 };
 
 GeneralizedAlphaIntegrator::GeneralizedAlphaIntegrator(int n, int n_state, IdaIntegrator::Residual residual,
-                                                       IdaIntegrator::Jacobian jacobian,
+                                                       IdaIntegrator::Jacobian jacobian, EndRows end_rows,
                                                        const GeneralizedAlphaSettings& settings, std::string what)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
@@ -215,6 +220,7 @@ GeneralizedAlphaIntegrator::GeneralizedAlphaIntegrator(int n, int n_state, IdaIn
   m.ns = n_state;
   m.residual = std::move(residual);
   m.jacobian = std::move(jacobian);
+  m.end_rows = std::move(end_rows);
   m.settings = settings;
   m.what = std::move(what);
   const double rho = settings.rho_inf;

@@ -16,6 +16,7 @@
 // every step to Newton's tolerance (as in Arnold and Bruls 2007 for the second-order form).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,9 +44,13 @@ struct GeneralizedAlphaSettings {
 
 class GeneralizedAlphaIntegrator {
  public:
+  /// Rows [n_state, n) of F at (t, y), written into r (size n - n_state).
+  using EndRows = std::function<void(double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> r)>;
   /// `n_state`: the entries of y with a derivative (and the rows evaluated at the alpha point).
+  /// `end_rows`: the rows [n_state, n) alone (they must not depend on y'); empty: taken from a
+  /// second evaluation of the whole residual.
   GeneralizedAlphaIntegrator(int n, int n_state, IdaIntegrator::Residual residual, IdaIntegrator::Jacobian jacobian,
-                             const GeneralizedAlphaSettings& settings, std::string what);
+                             EndRows end_rows, const GeneralizedAlphaSettings& settings, std::string what);
   ~GeneralizedAlphaIntegrator();
   GeneralizedAlphaIntegrator(const GeneralizedAlphaIntegrator&) = delete;
   GeneralizedAlphaIntegrator& operator=(const GeneralizedAlphaIntegrator&) = delete;

@@ -71,8 +71,11 @@ class Integrator {
       g.atol = ida_settings.atol_vector;
       g.sparse_column_starts = ida_settings.sparse_column_starts;
       g.sparse_rows = ida_settings.sparse_rows;
+      auto constraints = [&sys](double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> r) {
+        sys.ConstraintResidual(t, y, r);
+      };
       alpha_ = std::make_unique<GeneralizedAlphaIntegrator>(sys.n(), sys.nq() + sys.nv(), std::move(residual),
-                                                            std::move(jacobian), g, sys.model().file);
+                                                            std::move(jacobian), constraints, g, sys.model().file);
       description_ = "integrator: generalised-alpha, step " + Fmt(time.step_s) + " s, rho_inf " + Fmt(time.rho_inf) +
                      "; linear solver: " + alpha_->linear_solver();
     } else {

@@ -40,7 +40,7 @@ struct Oscillator {
     s.rtol = 1e-14;
     s.atol = Eigen::VectorXd::Constant(2, 1e-16);
     s.newton_tolerance = 1;  // linear: Newton is exact in one iteration
-    sim::GeneralizedAlphaIntegrator ga(2, 2, residual(), jacobian(), s, "oscillator");
+    sim::GeneralizedAlphaIntegrator ga(2, 2, residual(), jacobian(), {}, s, "oscillator");
     const Eigen::VectorXd y0 = Eigen::Vector2d(1, 0), yp0 = Eigen::Vector2d(0, -omega * omega);
     ga.Start(0, y0, yp0);
     Eigen::VectorXd y, yp;
@@ -89,7 +89,7 @@ Eigen::Matrix4d Amplification(double rho_inf, double omega, double h) {
   for (int k = 0; k < 4; ++k) {
     Eigen::Vector4d e = Eigen::Vector4d::Zero();
     e[k] = 1;
-    sim::GeneralizedAlphaIntegrator ga(2, 2, o.residual(), o.jacobian(), s, "oscillator");
+    sim::GeneralizedAlphaIntegrator ga(2, 2, o.residual(), o.jacobian(), {}, s, "oscillator");
     ga.Start(0, e.head(2), e.tail(2) / h);
     Eigen::VectorXd y, yp;
     ga.Advance(h, y, yp);

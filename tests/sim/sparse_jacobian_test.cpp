@@ -155,6 +155,31 @@ TEST(SparseJacobian, PatternHoldsEveryEntryAndGrowsLinearly) {
   EXPECT_LT(spatial_per_unknown[1], 1.2 * spatial_per_unknown[0]);
 }
 
+// The constraint rows alone (what generalised-alpha evaluates at the step's end) are the
+// residual's last rows, at the start and at kicked states, planar and spatial.
+TEST(SparseJacobian, ConstraintRowsAloneAreTheResidualsLastRows) {
+  TempDir dir;
+  for (const char* formulation : {"", "spatial"}) {
+    const auto a = Assemble(NodalFourBar(dir, 4, false), formulation);
+    const sim::MultibodySystem& sys = *a->sys;
+    const int n = sys.n(), nc = 2 * sys.n_active_rows();
+    ASSERT_GT(nc, 0);
+    std::srand(5);
+    for (int trial = 0; trial < 3; ++trial) {
+      Eigen::VectorXd y = a->y, yp = a->yp;
+      if (trial > 0) y += 1e-3 * Eigen::VectorXd::Random(n).cwiseProduct(y.cwiseAbs() + Eigen::VectorXd::Constant(n, 1e-2));
+      Eigen::VectorXd r(n), rc(nc);
+      sys.Residual(0.01 * trial, y, yp, r);
+      sys.ConstraintResidual(0.01 * trial, y, rc);
+      EXPECT_LE((rc - r.tail(nc)).cwiseAbs().maxCoeff(), 1e-15 * std::max(1.0, r.tail(nc).cwiseAbs().maxCoeff()))
+          << formulation << " trial " << trial;
+      if (trial > 0) {
+        EXPECT_GT(rc.cwiseAbs().maxCoeff(), 1e-6) << "a kicked state violates the constraints";
+      }
+    }
+  }
+}
+
 TEST(SparseJacobian, MassProductAndSparseSolveEqualTheDenseForms) {
   TempDir dir;
   for (bool consistent : {false, true}) {
