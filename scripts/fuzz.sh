@@ -175,9 +175,33 @@ echo "fuzz: data and seeds took $(($(date +%s) - seeds_start)) s ($(du -sh "$see
 # does not fail), "not-reproduced". The fuzzer runs in fork mode, so that it goes on after a
 # finding and every one is kept.
 replay() {  # TARGET FILE REPORT: runs one input alone; prints the triage line
+  local line
   ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0:max_allocation_size_mb=$memory" timeout $((3 * timeout + 30)) "$bin/fuzz_$1" -timeout="$timeout" \
     -rss_limit_mb="$memory" -malloc_limit_mb="$memory" "$2" > "$3" 2>&1 || true
-  /usr/bin/python3 tests/fuzz/triage.py "$3" "$root/"
+  line=$(/usr/bin/python3 tests/fuzz/triage.py "$3" "$root/")
+  # libFuzzer prints a timeout's stack from its alarm handler, by frame pointers, which stop at the
+  # first frame without one (inside libhdf5 or libc): "<empty stack>", which the triage must count
+  # as ours. Such a timeout is run again without libFuzzer's timer and stopped by SIGABRT, whose
+  # ASan handler unwinds from the interrupted code by its unwind tables: the real stack. That
+  # unwinding fails at some interrupted instructions (3 runs in 4 on a libhdf5 hang), so up to 10
+  # tries; a hang still without a stack after them stays counted as ours.
+  local empty tab try
+  tab=$(printf '\t')
+  empty="reader${tab}timeout${tab}timeout${tab}-"
+  for try in 1 2 3 4 5 6 7 8 9 10; do
+    [ "$line" = "$empty" ] || break
+    ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0:handle_abort=1:fast_unwind_on_fatal=0" timeout -s ABRT $((2 * timeout + 5)) \
+      "$bin/fuzz_$1" -timeout=0 -rss_limit_mb="$memory" -malloc_limit_mb="$memory" "$2" > "$3.abrt" 2>&1 || true
+    { echo; echo "--- try $try: the same input stopped by SIGABRT after $((2 * timeout + 5)) s (the hang's stack):"; cat "$3.abrt"; } > "$3.try"
+    rm -f "$3.abrt"
+    line=$(/usr/bin/python3 tests/fuzz/triage.py "$3.try" "$root/" | sed "s/${tab}ABRT${tab}ABRT/${tab}timeout${tab}timeout/")
+    # An input that ends before the signal was slow, not hung: the first report stands.
+    grep -q "ERROR: AddressSanitizer: ABRT" "$3.try" || line=$empty
+    cat "$3.try" >> "$3"
+    rm -f "$3.try"
+    [[ "$line" == *"${tab}-" ]] && line=$empty
+  done
+  echo "$line"
 }
 run_target() {  # TARGET: replays its reproducers, fuzzes it, triages what it found; output to $work/TARGET.out
   local t=$1 exe=$bin/fuzz_$1 f cls kind sig where replayed=0 hdf5_known=0 failed=0 reader=0 hdf5=0 other=0

@@ -1,7 +1,10 @@
 #!/usr/bin/python3
 """tests/fuzz/triage.py on fixed reports: LeakSanitizer's thread-stack false positive (a leak that
 only glibc's pthread_getattr_np allocated, for the sanitizer runtime, google/sanitizers#1836) is
-not a finding; the same stack with a frame of ours is one, and stays a reader bug.
+not a finding; the same stack with a frame of ours is one, and stays a reader bug. A timeout whose
+stack libFuzzer could not print ("<empty stack>") counts as ours; with the SIGABRT stack that
+scripts/fuzz.sh then appends (a hang inside libhdf5's H5HL_protect, modes_h5 campaign of
+2026-12-24) it is libhdf5's.
 
     triage_test.py SOURCE_ROOT
 """
@@ -14,6 +17,8 @@ here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "triage_cases")
 expected = {
     "lsan_thread_stack_false_positive.txt": "not-reproduced",
     "leak_in_our_code.txt": "reader",
+    "timeout_empty_stack.txt": "reader",
+    "timeout_with_abort_stack.txt": "libhdf5",
 }
 fail = 0
 for name, cls in expected.items():
