@@ -80,25 +80,32 @@ TEST(NodalBadInput, RefusalsNameTheItem) {
     EXPECT_FALSE(FileExists(dir.path("t.h5"))) << c.what;
   }
   // Stress points on nodal beams are recover's: a point on a missing element is refused there.
-  WriteText(dir.path("s.toml"), scene);
-  const CommandResult undamped = RunTool("flexstress-sim", "--scene " + dir.path("s.toml") + " -o " + dir.path("t.h5") + " -q");
-  ASSERT_EQ(undamped.exit_code, 0) << undamped.output;
-  // An undamped nodal beam is warned about before the run, with -q too; a damped one is not.
-  EXPECT_NE(undamped.output.find("warning: nodal beam 'link' is undamped"), std::string::npos) << undamped.output;
-  WriteText(dir.path("d.toml"), ReplaceFirst(scene, "model = \"soft.toml\"", "model = \"soft.toml\"\ndamping_ratio = 1e-3"));
-  const CommandResult damped = RunTool("flexstress-sim", "--scene " + dir.path("d.toml") + " -o " + dir.path("d.h5") + " -q");
-  ASSERT_EQ(damped.exit_code, 0) << damped.output;
-  EXPECT_EQ(damped.output.find("undamped"), std::string::npos) << damped.output;
-  // Nor is an undamped one under generalised-alpha, which damps the element modes numerically.
-  WriteText(dir.path("g.toml"), ReplaceFirst(scene, "[time]\n", "[time]\nintegrator = \"generalized_alpha\"\nstep_s = 1e-3\n"));
-  const CommandResult alpha = RunTool("flexstress-sim", "--scene " + dir.path("g.toml") + " -o " + dir.path("g.h5") + " -q");
-  ASSERT_EQ(alpha.exit_code, 0) << alpha.output;
-  EXPECT_EQ(alpha.output.find("undamped"), std::string::npos) << alpha.output;
-  // Unless rho_inf = 1, which damps nothing (the trapezoidal rule).
-  WriteText(dir.path("g1.toml"), ReplaceFirst(scene, "[time]\n", "[time]\nintegrator = \"generalized_alpha\"\nstep_s = 1e-3\nrho_inf = 1\n"));
-  const CommandResult trapezoidal = RunTool("flexstress-sim", "--scene " + dir.path("g1.toml") + " -o " + dir.path("g1.h5") + " -q");
-  ASSERT_EQ(trapezoidal.exit_code, 0) << trapezoidal.output;
-  EXPECT_NE(trapezoidal.output.find("warning: nodal beam 'link' is undamped"), std::string::npos) << trapezoidal.output;
+  // An undamped nodal beam is warned about before the run, with -q too; a damped one is not, nor
+  // an undamped one under generalised-alpha, which damps the element modes numerically, unless
+  // rho_inf = 1, which damps nothing (the trapezoidal rule).
+  const std::string alpha_keys = "[time]\nintegrator = \"generalized_alpha\"\nstep_s = 1e-3\n";
+  struct Warned {
+    std::string name, scene;
+    bool warned;
+  };
+  const Warned runs[] = {
+      {"t", scene, true},
+      {"d", ReplaceFirst(scene, "model = \"soft.toml\"", "model = \"soft.toml\"\ndamping_ratio = 1e-3"), false},
+      {"g", ReplaceFirst(scene, "[time]\n", alpha_keys), false},
+      {"g1", ReplaceFirst(scene, "[time]\n", alpha_keys + "rho_inf = 1\n"), true},
+  };
+  for (const auto& w : runs) {
+    WriteText(dir.path(w.name + ".toml"), w.scene);
+    const CommandResult run = RunTool("flexstress-sim", "--scene " + dir.path(w.name + ".toml") + " -o " +
+                                                            dir.path(w.name + ".h5") + " -q");
+    ASSERT_EQ(run.exit_code, 0) << w.name << ": " << run.output;
+    if (w.warned) {
+      EXPECT_NE(run.output.find("warning: nodal beam 'link' is undamped"), std::string::npos) << w.name << ": " << run.output;
+    } else {
+      EXPECT_EQ(run.output.find("undamped"), std::string::npos) << w.name << ": " << run.output;
+    }
+  }
+  // Stress points on nodal beams are recover's: a point on a missing element is refused there.
   const CommandResult r = RunTool("flexstress-recover", "-q --trajectory " + dir.path("t.h5") + " --points " +
                                                             dir.path("pts.toml") + " -o " + dir.path("s.h5"));
   EXPECT_EQ(r.exit_code, 1) << "point on a missing element: " << r.output;
