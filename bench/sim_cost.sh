@@ -11,8 +11,11 @@
 # >CAP). Prints wall time per cell (the simulation's own "integrated to" figure) and steps.
 # VARIANTS="alpha" runs the generalised-alpha integrator instead, at ALPHA_STEPS steps per output
 # (default 1; rho_inf 0.8; no tolerance, so one table per scene), and prints with each cell the
-# error of the first mode's coordinate against IDA at rtol 1e-10 of the same cell, in % of its
-# range (worst flexible body).
+# error of the first mode's coordinate against IDA at rtol REF_RTOL (1e-11, the defaults, cut at
+# 3 CAP: "-" where it was cut) of the same cell, in
+# % of its range (worst flexible body); ERRORS=1 prints that error for every variant.
+# VARIANTS="scaled_atol" is the defaults with scaled absolute tolerances
+# (`time.error_weights=scaled`: a mode's velocity gets omega times its coordinate's atol).
 # Usage: bench/sim_cost.sh [build-dir]     (CAP=60, SCENES="slider_crank fourbar", RTOLS="1e-6 1e-8 1e-10")
 set -euo pipefail
 BUILD=${1:-build}
@@ -38,6 +41,7 @@ cell() {  # scene rtol damping modes variant -> "seconds steps" (or ">CAP -")
   case $variant in
     baseline) args+=(--set time.equilibrate=false --set time.automatic_order=false) ;;
     limited) args+=(--set time.equilibrate=false --set time.max_step_growth=1.5 --set time.automatic_order=true) ;;
+    scaled_atol) args+=(--set time.error_weights=scaled) ;;
     alpha) args+=(--set time.integrator=generalized_alpha --set "time.step_s=$(awk -v h="${output_step[$scene]}" \
                     -v k="${ALPHA_STEPS:-1}" 'BEGIN { printf "%.17g", h / k }')") ;;
   esac
@@ -46,10 +50,13 @@ cell() {  # scene rtol damping modes variant -> "seconds steps" (or ">CAP -")
   done
   local out=$DIR/t.h5
   [ "$variant" = reference ] && out=$DIR/ref_${scene}_${zeta}_$m.h5
-  if line=$(timeout "$CAP" "$SIM" --scene "pipelines/$scene/scene.toml" "${args[@]}" -o "$out" \
+  local cap=$CAP
+  [ "$variant" = reference ] && cap=$((3 * CAP))
+  if line=$(timeout "$cap" "$SIM" --scene "pipelines/$scene/scene.toml" "${args[@]}" -o "$out" \
               --rtol "$rtol" --atol "$(awk -v r="$rtol" 'BEGIN { print r / 100 }')" 2>&1 | grep 'integrated to'); then
     echo "$(sed -E 's/.* ([0-9.e+-]+) s; max constraint.*/\1/' <<< "$line") $(sed -E 's/.*: ([0-9]+) steps.*/\1/' <<< "$line")"
-    if [ "$variant" = alpha ]; then
+    if [ "$variant" = alpha ] || { [ "${ERRORS:-0}" = 1 ] && [ "$variant" != reference ]; }; then
+      [ -f "$DIR/ref_${scene}_${zeta}_$m.h5" ] || { echo "-" >> "$DIR/errors"; return; }  # its reference ran past 3 CAP
       /usr/bin/python3 - "$out" "$DIR/ref_${scene}_${zeta}_$m.h5" <<'PY' >> "$DIR/errors"
 import h5py, numpy as np, sys
 a, r = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
@@ -68,13 +75,13 @@ PY
   fi
 }
 # The generalised-alpha cells' step: an output step of each scene (its outputs_per_cycle over its
-# crank period), and their references, IDA at rtol 1e-10.
+# crank period), and the references of the errors, IDA at rtol REF_RTOL.
 declare -A output_step=([slider_crank]=$(awk 'BEGIN { printf "%.17g", 2 * 3.141592653589793 / 150 / 360 }')
                         [fourbar]=$(awk 'BEGIN { printf "%.17g", 60 / 340 / 360 }'))
-if [[ " ${VARIANTS:-} " == *" alpha "* ]]; then
+if [[ " ${VARIANTS:-} " == *" alpha "* ]] || [ "${ERRORS:-0}" = 1 ]; then
   for scene in $SCENES; do
     for m in "${MODES[@]}"; do
-      for z in "${DAMPING[@]}"; do cell "$scene" 1e-10 "$z" "$m" reference > /dev/null; done
+      for z in "${DAMPING[@]}"; do cell "$scene" "${REF_RTOL:-1e-11}" "$z" "$m" reference > /dev/null; done
     done
   done
 fi
@@ -87,8 +94,10 @@ for scene in $SCENES; do
         defaults) label="defaults (equilibrated LU, automatic order)" ;;
         baseline) label="baseline (plain LU, fixed order limit 4)" ;;
         limited) label="limited (plain LU, step growth 1.5, automatic order)" ;;
+        scaled_atol) label="scaled atol (a mode's velocity: omega atol)" ;;
         alpha) label="generalised-alpha, ${ALPHA_STEPS:-1} step(s) per output, rho_inf 0.8 (cell: wall [s] (steps) mode-1 error [%])" ;;
       esac
+      if [ "${ERRORS:-0}" = 1 ] && [ "$variant" != alpha ]; then label="$label (cell: wall [s] (steps) mode-1 error [%])"; fi
       echo
       echo "$scene, rtol $rtol, $label: wall [s] (steps)"
       printf '%-8s' "modes"
@@ -100,7 +109,7 @@ for scene in $SCENES; do
         for z in "${DAMPING[@]}"; do
           : > "$DIR/errors"
           read -r s n <<< "$(cell "$scene" "$rtol" "$z" "$m" "$variant")"
-          if [ "$variant" = alpha ]; then
+          if [ -s "$DIR/errors" ]; then
             printf '%24s' "$s ($n) $(cat "$DIR/errors")"
           else
             printf '%18s' "$s ($n)"

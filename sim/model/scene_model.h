@@ -139,6 +139,10 @@ struct TimeSettings {
   bool automatic_order = true;   ///< lower the limit when the error test fails on most steps
   double max_step_growth = 2.0;  ///< largest step-size growth factor after a successful step (IDA: 2)
   bool equilibrate = true;       ///< equilibrated LU of IDA's iteration matrix (false: plain dense LU)
+  /// IDA's absolute tolerances. "uniform": atol for every coordinate and velocity; "scaled": a
+  /// mode's velocity gets omega times the atol of its coordinate (cheaper on lightly damped stiff
+  /// modes, less accurate in their accelerations; docs/multibody.md §6, "Error weights").
+  std::string error_weights = "uniform";
   /// "auto" (sparse when a body is a nodal beam), "dense" or "sparse" (KLU on the DAE's pattern).
   std::string linear_solver = "auto";
   /// "ida" (variable order and step, error-controlled) or "generalized_alpha" (a fixed step

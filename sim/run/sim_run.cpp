@@ -123,6 +123,7 @@ SummaryRecord SimSummary::Record() const {
           {"stiffened_bodies", names.empty() ? "-" : names},
           {"passes", std::to_string(passes)},
           {"seconds", Fmt(seconds)}};
+  r.push_back({"error_weights", error_weights});
   if (integrator == "generalized_alpha") {
     r.push_back({"step_s", Fmt(step_s)});
     r.push_back({"rho_inf", Fmt(rho_inf)});
@@ -218,6 +219,7 @@ SimSummary RunSim(const SimOptions& options) {
   summary.rtol = scene.time.rtol;
   summary.atol = scene.time.atol;
   summary.integrator = scene.time.integrator;
+  summary.error_weights = scene.time.error_weights;
   summary.step_s = scene.time.step_s;
   summary.rho_inf = scene.time.rho_inf;
   summary.redundant_rows = static_cast<int>(r.redundant_rows.size());

@@ -36,6 +36,7 @@ struct SimSummary {
   IdaStats stats;
   double rtol = 0, atol = 0;
   std::string integrator = "ida";   ///< "ida" or "generalized_alpha"
+  std::string error_weights;  ///< "uniform" or "scaled" (TimeSettings::error_weights)
   double step_s = 0, rho_inf = 0;   ///< generalized_alpha only
   int redundant_rows = 0;
   double max_position_residual = 0, max_velocity_residual = 0;

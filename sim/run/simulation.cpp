@@ -48,6 +48,22 @@ IdaSettings Settings(const MultibodySystem& sys, const TimeSettings& time, const
   settings.atol_vector = Eigen::VectorXd::Constant(sys.n(), time.atol);
   settings.atol_vector.segment(sys.nq() + sys.nv(), nc).setConstant(std::max(1e-2 * lambda_scale, time.atol));
   settings.atol_vector.tail(nc).setConstant(1e6);
+  if (time.error_weights == "scaled") {
+    // A mode's velocity gets omega times the atol of its coordinate: an error omega e in the
+    // velocity moves the coordinate by e in 1/omega s (the two weigh the same in the mode's
+    // energy). With one atol for both, the velocities of the stiff modes are held up to 10^4
+    // times tighter than their coordinates, tighter than Newton's iteration can settle them with
+    // a matrix of an earlier step once the step is small: IDA stalls at order 1
+    // (docs/multibody.md §6, "Error weights"). Not the default: it passes errors of omega^2 atol
+    // to the modal accelerations, which MAM's deformation-inertia terms use.
+    for (size_t b = 0; b < model.bodies.size(); ++b) {
+      const SceneBody& body = model.bodies[b];
+      if (body.kind != BodyKind::kModal) continue;
+      const int m = body.n_modes();
+      const int first = sys.nq() + sys.v_offset(static_cast<int>(b)) + sys.bodies()[b]->nv() - m;
+      for (int i = 0; i < m; ++i) settings.atol_vector[first + i] = time.atol * std::max(body.omega_rad_s[i], 1.0);
+    }
+  }
   settings.max_order = time.max_order;
   settings.automatic_order = time.automatic_order;
   settings.max_step_growth = time.max_step_growth;

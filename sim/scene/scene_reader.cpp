@@ -73,6 +73,7 @@ void ParseTime(TomlTable& t, const MultibodyModel& m, TimeSettings& time) {
   time.automatic_order = t.GetBool("automatic_order", true);
   time.max_step_growth = t.GetDouble("max_step_growth", 2.0);
   time.equilibrate = t.GetBool("equilibrate", true);
+  time.error_weights = t.GetChoice("error_weights", {"uniform", "scaled"}, "uniform");
   time.linear_solver = t.GetChoice("linear_solver", {"auto", "dense", "sparse"}, "auto");
   time.integrator = t.GetChoice("integrator", {"ida", "generalized_alpha"}, "ida");
   if (time.integrator == "generalized_alpha") {

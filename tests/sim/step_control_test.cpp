@@ -39,11 +39,17 @@ SimRun Simulate(const TempDir& dir, const std::string& scene, const std::string&
 
 double MaxDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).cwiseAbs().maxCoeff(); }
 
+// pipelines/slider_crank's scene with the rod's modes written into `dir`, then `settings`.
+std::string SliderCrank(const TempDir& dir, const std::string& settings) {
+  const std::string src = FLEXSTRESS_SOURCE_DIR;
+  const CommandResult fea = RunTool("flexstress-fea", "modes -q --model " + src + "/pipelines/slider_crank/rod.toml -o " + dir.path("rod.h5"));
+  EXPECT_EQ(fea.exit_code, 0) << fea.output;
+  return src + "/pipelines/slider_crank/scene.toml --modes rod=" + dir.path("rod.h5") + " " + settings;
+}
+
 TEST(StepControl, SliderCrankIsNotTrappedAtLowOrder) {
   TempDir dir;
-  const std::string src = FLEXSTRESS_SOURCE_DIR;
-  ASSERT_EQ(RunTool("flexstress-fea", "modes -q --model " + src + "/pipelines/slider_crank/rod.toml -o " + dir.path("rod.h5")).exit_code, 0);
-  const std::string scene = src + "/pipelines/slider_crank/scene.toml --modes rod=" + dir.path("rod.h5");
+  const std::string scene = SliderCrank(dir, "");
   const SimRun reference = Simulate(dir, scene, "--set time.max_order=3 --set time.automatic_order=false", "reference");
   const SimRun defaults = Simulate(dir, scene, "", "defaults");
   const SimRun growth = Simulate(dir, scene, "--set time.equilibrate=false --set time.max_step_growth=1.5", "growth");
@@ -77,10 +83,7 @@ TEST(StepControl, OrderOneTrapIsLeftByASmallerGrowth) {
   // automatic control). The control sees the failing window at order 1, keeps the order limit and
   // cuts the step growth from 2 to 1.25: 2 339 steps, 285 failing.
   TempDir dir;
-  const std::string src = FLEXSTRESS_SOURCE_DIR;
-  ASSERT_EQ(RunTool("flexstress-fea", "modes -q --model " + src + "/pipelines/slider_crank/rod.toml -o " + dir.path("rod.h5")).exit_code, 0);
-  const std::string scene = src + "/pipelines/slider_crank/scene.toml --modes rod=" + dir.path("rod.h5") +
-                            " --set bodies.rod.modes_used=1 --set bodies.rod.damping_ratio=0.05 --set time.rtol=1e-6 --set time.atol=1e-8";
+  const std::string scene = SliderCrank(dir, "--set bodies.rod.modes_used=1 --set bodies.rod.damping_ratio=0.05 --set time.rtol=1e-6 --set time.atol=1e-8");
   const SimRun reference = Simulate(dir, scene, "--set time.max_order=3 --set time.automatic_order=false", "reference");
   const SimRun automatic = Simulate(dir, scene, "", "automatic");
   const SimRun uncontrolled = Simulate(dir, scene, "--set time.automatic_order=false", "uncontrolled");
@@ -125,6 +128,39 @@ TEST(StepControl, AutomaticOrderLimitOnVeryStiffLinks) {
   // The crank angle histories agree (the links are all but rigid): the coupler's rotation.
   const Eigen::MatrixXd& g = automatic.trajectory.bodies[1].g, &g_ref = reference.trajectory.bodies[1].g;
   EXPECT_LT(MaxDifference(g, g_ref), 1e-6);
+}
+
+TEST(StepControl, ScaledAtolLeavesTheTrapOfTheStiffModesVelocities) {
+  // The slider-crank with 1 mode at 5 % damping, rtol 1e-8 (a cell of bench/sim_cost.sh): with one
+  // atol for every unknown, IDA falls to order 1 at the outer dead centre (t = 0.0419 s) and takes
+  // 22 714 steps (the order <= 3 run: 4 573). There the Newton iteration with the matrix of
+  // an earlier step cannot settle the modal velocity to atol 1e-10 (docs/multibody.md §6, "Error
+  // weights"). With `error_weights = "scaled"` the modal velocity's atol is omega atol: 2 005
+  // steps. References: the same cell at a fixed order limit 3, and at rtol 1e-11.
+  TempDir dir;
+  const std::string scene = SliderCrank(dir, "--set bodies.rod.modes_used=1 --set bodies.rod.damping_ratio=0.05");
+  const SimRun fine = Simulate(dir, scene, "--set time.rtol=1e-11 --set time.atol=1e-13", "fine");
+  const SimRun order3 = Simulate(dir, scene, "--set time.max_order=3 --set time.automatic_order=false", "order3");
+  const SimRun uniform = Simulate(dir, scene, "", "uniform");
+  const SimRun scaled = Simulate(dir, scene, "--set time.error_weights=scaled", "scaled");
+  std::printf("slider-crank, 1 mode, 5 %%, rtol 1e-8: order <= 3 %ld steps / %ld failures; uniform atol %ld / %ld; "
+              "scaled atol %ld / %ld\n", order3.steps, order3.failures, uniform.steps, uniform.failures, scaled.steps,
+              scaled.failures);
+  EXPECT_GT(uniform.steps, 3 * order3.steps);  // the trap (measured 22 714 against 4 573)
+  EXPECT_LT(scaled.steps, order3.steps);       // measured 2 005
+  // Both to rtol 1e-8 against rtol 1e-11, in the first mode's coordinate (of its range): measured
+  // 2.4e-5 with one atol (its trapped run) and 6.5e-6 scaled.
+  const Eigen::MatrixXd& a_ref = fine.trajectory.bodies[1].a;
+  const double range = a_ref.col(0).maxCoeff() - a_ref.col(0).minCoeff();
+  std::printf("first mode's coordinate against rtol 1e-11, of its range: uniform %.2g, scaled %.2g\n",
+              MaxDifference(uniform.trajectory.bodies[1].a, a_ref) / range, MaxDifference(scaled.trajectory.bodies[1].a, a_ref) / range);
+  EXPECT_LT(MaxDifference(uniform.trajectory.bodies[1].a, a_ref), 1e-4 * range);
+  EXPECT_LT(MaxDifference(scaled.trajectory.bodies[1].a, a_ref), 1e-4 * range);
+  // A value that is neither is refused by name.
+  const CommandResult bad = RunTool("flexstress-sim", "--scene " + scene + " --set time.error_weights=omega -o " + dir.path("bad.h5"));
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("error_weights"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("uniform"), std::string::npos) << bad.output;
 }
 
 }  // namespace
