@@ -11,9 +11,9 @@
 # >CAP). Prints wall time per cell (the simulation's own "integrated to" figure) and steps.
 # VARIANTS="alpha" runs the generalised-alpha integrator instead, at ALPHA_STEPS steps per output
 # (default 1; rho_inf 0.8; no tolerance, so one table per scene), and prints with each cell the
-# error of the first mode's coordinate against IDA at rtol REF_RTOL (1e-11, the defaults, cut at
-# 3 CAP: "-" where it was cut) of the same cell, in
-# % of its range (worst flexible body); ERRORS=1 prints that error for every variant.
+# error of the first mode's coordinate against IDA at rtol REF_RTOL of the same cell, in % of its
+# range (worst flexible body; the reference: 1e-11 with the defaults, cut at 3 CAP, "-" where it
+# was cut); ERRORS=1 prints that error for every variant.
 # VARIANTS="scaled_atol" is the defaults with scaled absolute tolerances
 # (`time.error_weights=scaled`: a mode's velocity gets omega times its coordinate's atol).
 # Usage: bench/sim_cost.sh [build-dir]     (CAP=60, SCENES="slider_crank fourbar", RTOLS="1e-6 1e-8 1e-10")
@@ -110,7 +110,7 @@ for scene in $SCENES; do
           : > "$DIR/errors"
           read -r s n <<< "$(cell "$scene" "$rtol" "$z" "$m" "$variant")"
           if [ -s "$DIR/errors" ]; then
-            printf '%24s' "$s ($n) $(cat "$DIR/errors")"
+            printf ' %25s' "$s ($n) $(cat "$DIR/errors")"
           else
             printf '%18s' "$s ($n)"
           fi
