@@ -109,6 +109,16 @@ def main():
             break
     raw = frames(lines, start)
     stack = relevant(raw, root)
+    if kind == "timeout" and not stack:
+        # "<empty stack>": scripts/fuzz.sh appended reruns stopped by SIGABRT. A rerun that ran
+        # into the memory limit instead shows the allocation that did it (libFuzzer's malloc
+        # hook); otherwise the first rerun stack with a frame of ours or of HDF5 says whose it is.
+        hooks = [i for i, line in enumerate(lines) if re.search(r"ERROR: libFuzzer: out-of-memory \(malloc\(", line)]
+        for i in hooks + list(range(start + 1, len(lines))):
+            candidate = relevant(frames(lines, i), root)
+            if candidate:
+                stack = candidate
+                break
     if kind == "leak" and any("pthread_getattr_np" in fn for fn, _ in raw) and \
             not any(owner(f, root) == "reader" for f in stack):
         # LeakSanitizer's own thread-stack query (__sanitizer::GetThreadStackTopAndBottom calls

@@ -4,7 +4,10 @@ only glibc's pthread_getattr_np allocated, for the sanitizer runtime, google/san
 not a finding; the same stack with a frame of ours is one, and stays a reader bug. A timeout whose
 stack libFuzzer could not print ("<empty stack>") counts as ours; with the SIGABRT stack that
 scripts/fuzz.sh then appends (a hang inside libhdf5's H5HL_protect, modes_h5 campaign of
-2026-12-24) it is libhdf5's.
+2026-12-24) it is libhdf5's. When those reruns run into the memory limit instead (stress_h5 campaign of
+2026-12-25: libFuzzer's malloc hook stops a 4 GiB malloc in H5C_protect, under H5Dopen2), the
+allocation's stack decides: libhdf5's too, where the first stack after the timeout (libFuzzer's
+own buffers in the live-heap list) had left it counted as ours.
 
     triage_test.py SOURCE_ROOT
 """
@@ -19,6 +22,7 @@ expected = {
     "leak_in_our_code.txt": "reader",
     "timeout_empty_stack.txt": "reader",
     "timeout_with_abort_stack.txt": "libhdf5",
+    "timeout_rerun_out_of_memory.txt": "libhdf5",
 }
 fail = 0
 for name, cls in expected.items():
