@@ -114,7 +114,8 @@ def main():
         # into the memory limit instead shows the allocation that did it (libFuzzer's malloc
         # hook); otherwise the first rerun stack with a frame of ours or of HDF5 says whose it is.
         hooks = [i for i, line in enumerate(lines) if re.search(r"ERROR: libFuzzer: out-of-memory \(malloc\(", line)]
-        for i in hooks + list(range(start + 1, len(lines))):
+        block_starts = [i for i in range(start + 1, len(lines)) if parse(lines[i]) and not parse(lines[i - 1])]
+        for i in hooks + block_starts:
             candidate = relevant(frames(lines, i), root)
             if candidate:
                 stack = candidate
